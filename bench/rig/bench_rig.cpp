@@ -1,4 +1,4 @@
-// bench_rig [RIG.yaml] [seconds] [approaches]: the rig file (default
+// bench_rig [RIG.yaml] [seconds] [approaches] [nolane]: the rig file (default
 // data/rigs/curve-r300-erri-high.yaml: 80 km/h, R 300 m, ERRI B176 high, modes to 2.5 kHz on the
 // 15° mesh) run for the given simulated time (default 10 s) once per approach in one process —
 // rigid wheelset, Lagrange, Euler, or the comma-separated subset given — on one core, printing
@@ -6,7 +6,9 @@
 // difference-quotient Jacobians), Jacobians, Newton-matrix factorizations, failed error tests
 // and failed Newton iterations, the ratios to the rigid wheelset, and process CPU seconds per
 // simulated second (the wall time includes waiting for a core). The reduced model is built
-// (or read from the cache) first and not timed.
+// (or read from the cache) first and not timed. `nolane` evaluates the difference-quotient
+// Jacobians a column per right-hand side instead of kDefaultLanes columns per lane call (the
+// same Jacobian; for comparison).
 #include <fmt/format.h>
 
 #include <ctime>
@@ -38,7 +40,9 @@ int main(int argc, char** argv) {
           fail("bench_rig: unknown approach '{}' (rigid, lagrange, euler)", name);
       }
     }
-    fmt::print("rig {} for {} s simulated\n", file, seconds);
+    const bool lane_jacobian = !(argc > 4 && std::string(argv[4]) == "nolane");
+    fmt::print("rig {} for {} s simulated{}\n", file, seconds,
+               lane_jacobian ? "" : " (Jacobian columns one per right-hand side)");
     fmt::print("{:<9} {:>5} {:>9} {:>10} {:>9} {:>6} {:>7} {:>6} {:>6} {:>9} {:>9} {:>9} {:>8}\n",
                "approach", "modes", "steps", "rhs", "rhs(jac)", "jacs", "setups", "errf", "nlsf",
                "wall s", "wall/sim", "vs rigid", "cpu/sim");
@@ -46,6 +50,7 @@ int main(int argc, char** argv) {
     for (Approach a : approaches) {
       RigSpec spec = read_rig_yaml(file);
       spec.wheelset.approach = a;
+      spec.ode.lane_jacobian = lane_jacobian;
       if (a == Approach::Rigid) spec.rings.clear(), spec.sensors.clear();
       const auto model = build_rig_model(spec);
       RigCaseOverrides o;

@@ -106,11 +106,26 @@ FlexibleBodyDynamics<W>::FlexibleBodyDynamics(const FlexibleBodyModel& model)
       coupling_solved_(model.nm(), 6),
       rhs_(6 + model.nm()),
       acc_(6 + model.nm()) {
-  if (model.nm() > 0) {
+  const int nm = model.nm();
+  if (nm > 0) {
     Eigen::LLT<Eigen::MatrixXd> llt(model.modal_mass);
     if (llt.info() != Eigen::Success)
       fail("flexible body: modal mass matrix not positive definite");
-    modal_mass_inverse_ = llt.solve(Eigen::MatrixXd::Identity(model.nm(), model.nm()));
+    modal_mass_inverse_ = llt.solve(Eigen::MatrixXd::Identity(nm, nm));
+    // The S_t rows of M_rf are constant: their part of (Φᵀ M Φ)⁻¹ M_fr is formed once.
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < nm; ++k)
+        coupling_(i, k) = model.inertia.st[static_cast<std::size_t>(i * nm + k)];
+    // Mass-normalized modes (the shipped reductions: Φᵀ M Φ = I to about 1e-15): the inverse is
+    // taken as exactly the identity (an empty modal_mass_inverse_ says so), which changes the
+    // accelerations by under 1e-10 of their size, and the per-lane products with it are skipped.
+    if ((model.modal_mass - Eigen::MatrixXd::Identity(nm, nm)).cwiseAbs().maxCoeff() <= 1e-10) {
+      modal_mass_inverse_.resize(0, 0);
+      coupling_solved_.leftCols(3) = coupling_.topRows(3).transpose();
+    } else {
+      coupling_solved_.leftCols(3).noalias() =
+          modal_mass_inverse_ * coupling_.topRows(3).transpose();
+    }
   }
 }
 
@@ -126,13 +141,18 @@ void FlexibleBodyDynamics<W>::solve_accelerations(int l) {
     for (int j = 0; j < 3; ++j) rr(3 + i, 3 + j) = terms_.j[(i * 3 + j) * W + l];
   Eigen::Matrix<double, 6, 1> br = rhs_.head<6>();
   if (nm > 0) {
+    // Only the M_ωf rows of M_rf depend on the state (the S_t rows were set once).
     for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < nm; ++k) {
-        coupling_(i, k) = model_.inertia.st[static_cast<std::size_t>(i * nm + k)];
+      for (int k = 0; k < nm; ++k)
         coupling_(3 + i, k) = terms_.mwf[static_cast<std::size_t>((i * nm + k) * W + l)];
-      }
-    coupling_solved_.noalias() = modal_mass_inverse_ * coupling_.transpose();
-    acc_.tail(nm).noalias() = modal_mass_inverse_ * rhs_.tail(nm);
+    if (modal_mass_inverse_.size() == 0) {  // Φᵀ M Φ = I
+      coupling_solved_.rightCols(3) = coupling_.bottomRows(3).transpose();
+      acc_.tail(nm) = rhs_.tail(nm);
+    } else {
+      coupling_solved_.rightCols(3).noalias() =
+          modal_mass_inverse_ * coupling_.bottomRows(3).transpose();
+      acc_.tail(nm).noalias() = modal_mass_inverse_ * rhs_.tail(nm);
+    }
     rr.noalias() -= coupling_ * coupling_solved_;
     br.noalias() -= coupling_ * acc_.tail(nm);
   }

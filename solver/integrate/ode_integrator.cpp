@@ -41,7 +41,12 @@ struct OdeIntegrator::Impl {
   // class's own difference quotients, the same increments as CVODE's dense ones.
   bool own_jacobian = false, replay = false;
   std::vector<double> jacobian;
-  long own_jacobian_rhs = 0, replays = 0;    // since the last restart, like CVODE's counters
+  long own_jacobian_rhs = 0, replays = 0;  // since the last restart, like CVODE's counters
+  long lane_calls = 0;
+  // Lane right-hand side for the Jacobian's columns (set_lane_rhs), its width and workspace.
+  Rhs lane_rhs;
+  int lanes = 0;
+  std::vector<double> lane_y, lane_f;
   long steps_before = 0, jacobian_step = 0;  // steps of earlier restarts; step of the Jacobian
 
   static int jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix j, void* user, N_Vector tmp1,
@@ -75,6 +80,37 @@ struct OdeIntegrator::Impl {
     const double* ew = N_VGetArrayPointer(ewt);
     const double* f0 = N_VGetArrayPointer(fy);
     const double* f1 = N_VGetArrayPointer(tmp1);
+    if (self->lanes > 0) {
+      const auto w = static_cast<std::size_t>(self->lanes);
+      self->lane_y.resize(n * w);
+      self->lane_f.resize(n * w);
+      double inc[64];
+      for (std::size_t c0 = 0; c0 < n; c0 += w) {
+        const std::size_t used = std::min(w, n - c0);
+        for (std::size_t i = 0; i < n; ++i)
+          for (std::size_t l = 0; l < w; ++l) self->lane_y[i * w + l] = yd[i];
+        for (std::size_t l = 0; l < used; ++l) {
+          const std::size_t c = c0 + l;
+          inc[l] = std::max(srur * std::abs(yd[c]), min_inc / ew[c]);
+          self->lane_y[c * w + l] = yd[c] + inc[l];
+        }
+        try {
+          self->lane_rhs(t, self->lane_y.data(), self->lane_f.data());
+        } catch (...) {
+          return -1;
+        }
+        ++self->lane_calls;
+        self->own_jacobian_rhs += static_cast<long>(used);
+        for (std::size_t l = 0; l < used; ++l) {
+          const double inv = 1.0 / inc[l];
+          double* col = jd + (c0 + l) * n;
+          const double* fl = self->lane_f.data() + l;
+          for (std::size_t i = 0; i < n; ++i) col[i] = inv * fl[i * w] - inv * f0[i];
+        }
+      }
+      self->jacobian.assign(jd, jd + n * n);
+      return 0;
+    }
     for (std::size_t c = 0; c < n; ++c) {
       const double saved = yd[c];
       const double inc = std::max(srur * std::abs(saved), min_inc / ew[c]);
@@ -165,7 +201,8 @@ void OdeIntegrator::reset(double t0, const double* y0, bool keep_jacobian) {
     }
     m.own_jacobian_rhs = 0;
     m.replays = 0;
-    if (keep_jacobian && !m.own_jacobian) {
+    m.lane_calls = 0;
+    if ((keep_jacobian || m.lanes > 0) && !m.own_jacobian) {
       m.check(CVodeSetJacFn(m.mem, Impl::jac), "CVodeSetJacFn");
       m.own_jacobian = true;
     }
@@ -186,6 +223,12 @@ void OdeIntegrator::reset(double t0, const double* y0, bool keep_jacobian) {
     }
   }
   m.started = true;
+}
+
+void OdeIntegrator::set_lane_rhs(int lanes, Rhs lane_rhs) {
+  if (lanes < 1 || lanes > 64) fail("OdeIntegrator: lane width {} outside 1..64", lanes);
+  impl_->lanes = lanes;
+  impl_->lane_rhs = std::move(lane_rhs);
 }
 
 double OdeIntegrator::advance(double tout, double* y, bool one_step) {
@@ -229,6 +272,7 @@ OdeStats OdeIntegrator::stats() const {
     s.jacobian_rhs_evals =
         fe_ls +
         m.own_jacobian_rhs;  // difference-quotient Jacobian columns count as evaluations too
+    s.jacobian_lane_calls = m.lane_calls;
     CVodeGetLastStep(m.mem, &s.last_step);
     CVodeGetLastOrder(m.mem, &s.last_order);
   } else {

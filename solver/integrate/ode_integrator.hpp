@@ -30,12 +30,16 @@ struct OdeOptions {
   // CVODE's default, 20), and the relative change of γ that forces one (0: default, 0.3).
   long setup_every = 0;
   double gamma_change = 0.0;
+  // CVODE: evaluate the difference-quotient Jacobian's columns on the lane right-hand side when
+  // the caller provides one (OdeIntegrator::set_lane_rhs; the same Jacobian to the bit).
+  bool lane_jacobian = true;
 };
 
 struct OdeStats {
   long steps = 0, rhs_evals = 0, jacobian_evals = 0, linear_setups = 0, error_test_failures = 0,
        nonlinear_failures = 0;
-  long jacobian_rhs_evals = 0;  // of rhs_evals, those spent on difference-quotient Jacobians
+  long jacobian_rhs_evals = 0;   // of rhs_evals, those spent on difference-quotient Jacobians
+  long jacobian_lane_calls = 0;  // lane right-hand-side calls that evaluated them (set_lane_rhs)
   double last_step = 0.0;
   int last_order = 0;
 };
@@ -58,6 +62,11 @@ class OdeIntegrator {
   // state). For restarts after a small re-description of the state, such as the Euler remap;
   // Newton's convergence test is unchanged, and a failure to converge still brings a new one.
   void reset(double t0, const double* y0, bool keep_jacobian = false);
+  // CVODE: the right-hand side on `lanes` states at once (state i of lane l at y[i*lanes + l]),
+  // each lane bit-equal to rhs() on it alone. The difference-quotient Jacobian then evaluates
+  // `lanes` columns per call, with the increments of CVODE's own dense difference quotients
+  // (cvLsDenseDQJac), so the Jacobian is the same to the bit. Call before the first reset().
+  void set_lane_rhs(int lanes, Rhs lane_rhs);
   // Integrate to tout (or one internal step when one_step is set); y receives the state at the
   // time returned. A failure throws flexrail::Error naming SUNDIALS' reason and the time.
   double advance(double tout, double* y, bool one_step = false);

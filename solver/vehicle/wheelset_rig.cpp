@@ -370,7 +370,6 @@ RigDynamics<W>::RigDynamics(const RigModel& model, const RigCase& rc, double fra
 template <int W>
 void RigDynamics<W>::rhs(double t, const double* y, double* ydot) {
   const int nm = model_.nm();
-  const auto unm = static_cast<Eigen::Index>(nm);
   loads_.clear();
   const double s_frame = case_.start + case_.speed * t;
   const track::TrackFrame fr = case_.geometry->frame(s_frame, case_.speed);
@@ -447,18 +446,15 @@ void RigDynamics<W>::rhs(double t, const double* y, double* ydot) {
     const Eigen::Vector3d r(y[l], y[W + l], y[2 * W + l]);
     const Eigen::Vector3d v(y[(6 + nm) * W + l], y[(7 + nm) * W + l], y[(8 + nm) * W + l]);
     const Eigen::Vector3d om(y[(9 + nm) * W + l], y[(10 + nm) * W + l], y[(11 + nm) * W + l]);
-    Eigen::VectorXd w(unm), wd(unm);
-    for (int i = 0; i < nm; ++i) {
-      w(i) = y[(6 + i) * W + l];
-      wd(i) = y[(12 + nm + i) * W + l];
-    }
     for (int b = 0; b < 2; ++b) {
       Eigen::Vector3d p = model_.bearing[static_cast<std::size_t>(b)];
       Eigen::Vector3d pd = Eigen::Vector3d::Zero();
-      if (nm > 0) {
-        const auto rows = model_.reduced->interface_shapes.block(6 * b, 0, 3, unm);
-        p += rows * w;
-        pd = rows * wd;
+      // Bearing centre's flexible displacement and velocity: the interface rows of the modes
+      // (no allocation per call: this runs once per right-hand side and lane).
+      for (int i = 0; i < nm; ++i) {
+        const auto col = model_.reduced->interface_shapes.col(i).segment<3>(6 * b);
+        p += col * y[(6 + i) * W + l];
+        pd += col * y[(12 + nm + i) * W + l];
       }
       const Eigen::Vector3d xb = r + a * p;
       const Eigen::Vector3d vb = v + a * (om.cross(p) + pd);
@@ -478,11 +474,9 @@ void RigDynamics<W>::rhs(double t, const double* y, double* ydot) {
         loads_.force[i * W + l] += fb(i);
         loads_.torque[i * W + l] += tb(i);
       }
-      if (nm > 0) {
-        const Eigen::VectorXd qm =
-            model_.reduced->interface_shapes.block(6 * b, 0, 3, unm).transpose() * fb;
-        for (int i = 0; i < nm; ++i) loads_.modal[static_cast<std::size_t>(i * W + l)] += qm(i);
-      }
+      for (int i = 0; i < nm; ++i)
+        loads_.modal[static_cast<std::size_t>(i * W + l)] +=
+            model_.reduced->interface_shapes.col(i).segment<3>(6 * b).dot(fb);
     }
   }
   const double g[3] = {0, 0, -kGravity};
@@ -614,6 +608,12 @@ RigResult run_rig(const RigModel& model, const RigCase& rc, int modal_every) {
   RigDynamics<1> dyn(model, rc, st.frame_height);
   integrate::OdeIntegrator ode(
       n, [&](double t, const double* y, double* yd) { dyn.rhs(t, y, yd); }, model.spec.ode);
+  // The difference-quotient Jacobian's columns kDefaultLanes at a time on the lane right-hand
+  // side (bit-equal per lane, so the same Jacobian as column by column).
+  RigDynamics<kDefaultLanes> lane_dyn(model, rc, st.frame_height);
+  if (model.spec.ode.lane_jacobian)
+    ode.set_lane_rhs(kDefaultLanes,
+                     [&](double t, const double* y, double* yd) { lane_dyn.rhs(t, y, yd); });
   std::vector<double> y = st.state, ydot(static_cast<std::size_t>(n));
   ode.reset(0.0, y.data());
 
@@ -752,6 +752,7 @@ RigResult run_rig(const RigModel& model, const RigCase& rc, int modal_every) {
         total.steps += s.steps;
         total.rhs_evals += s.rhs_evals;
         total.jacobian_rhs_evals += s.jacobian_rhs_evals;
+        total.jacobian_lane_calls += s.jacobian_lane_calls;
         total.jacobian_evals += s.jacobian_evals;
         total.linear_setups += s.linear_setups;
         total.error_test_failures += s.error_test_failures;
