@@ -2,6 +2,7 @@
 
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <new>
@@ -16,52 +17,119 @@ namespace {
 // contiguous column operation (so it vectorizes) and strictly sequential: Eigen's blocked LU hands
 // its trailing updates to a parallel GEMM whenever OpenMP is enabled anywhere in the program,
 // which takes a second core and, on a loaded machine, spins.
+//
+// Kinematic rows first. A first-order form of a mechanical system has rows ẋ_i = v_p (positions
+// whose rate is one velocity state): in the Newton matrix I − γJ such a row holds exactly two
+// nonzeros, d at (i, i) and a at (i, p) (the difference quotient of ẋ_i is exactly zero in every
+// other column). Its variable is eliminated exactly, x_i = (b_i − a x_p) / d, before the LU: the
+// remaining matrix, A_KK − A_KE D⁻¹ A_Ep on the kept variables K, is the familiar
+// I − γC − γ²K form of the velocity equations, about half the size (the LU an eighth of the
+// work). Rows with other nonzeros (the Euler-angle rates, which depend on the angles) stay in the
+// LU. The same linear system is solved; only the rounding differs.
 struct Content {
-  explicit Content(int size) : n(static_cast<std::size_t>(size)), lu(n * n), pivot(n), work(n) {}
-  std::size_t n;
-  std::vector<double> lu;          // L (unit, below the diagonal) and U, by columns
+  explicit Content(int size)
+      : n(static_cast<std::size_t>(size)), lu(n * n), pivot(n), kept_index(n), other(n), count(n) {}
+  std::size_t n, m = 0;            // size, kept variables
+  std::vector<double> lu;          // of the kept variables: L (unit, below the diagonal) and U
   std::vector<std::size_t> pivot;  // row exchanged with row k at step k
+  struct Eliminated {
+    std::size_t i, p;  // variable and its partner (p == n: none)
+    double d, a;       // x_i = (b_i − a x_p) / d
+  };
+  std::vector<Eliminated> elim;
+  std::vector<std::size_t> kept;        // kept variables, ascending
+  std::vector<std::size_t> kept_index;  // n for an eliminated variable
+  std::vector<double> scaled;           // A_Ki / d_i for each eliminated i, m at a time
   std::vector<double> work;
+  std::vector<std::size_t> other, count;
   sunindextype last_flag = 0;
 
   // 0, or the 1-based column of the first zero pivot.
   std::size_t factorize(const double* a) {
-    std::memcpy(lu.data(), a, sizeof(double) * n * n);
-    for (std::size_t k = 0; k < n; ++k) {
-      double* ck = lu.data() + k * n;
+    // Rows with the diagonal and at most one other nonzero.
+    std::fill(count.begin(), count.end(), 0);
+    std::fill(other.begin(), other.end(), n);
+    for (std::size_t j = 0; j < n; ++j) {
+      const double* cj = a + j * n;
+      for (std::size_t i = 0; i < n; ++i)
+        if (cj[i] != 0.0 && i != j) ++count[i], other[i] = j;
+    }
+    auto candidate = [&](std::size_t i) { return count[i] <= 1 && a[i * n + i] != 0.0; };
+    elim.clear();
+    kept.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t p = other[i];
+      // Eliminated only if its partner is kept (no chains).
+      if (candidate(i) && (p == n || !candidate(p)))
+        elim.push_back({i, p, a[i * n + i], p == n ? 0.0 : a[p * n + i]});
+      else
+        kept.push_back(i);
+    }
+    m = kept.size();
+    std::fill(kept_index.begin(), kept_index.end(), n);
+    for (std::size_t r = 0; r < m; ++r) kept_index[kept[r]] = r;
+    scaled.resize(m * elim.size());
+    work.resize(m);
+    // The reduced matrix on K.
+    for (std::size_t c = 0; c < m; ++c) {
+      const double* src = a + kept[c] * n;
+      double* dst = lu.data() + c * m;
+      for (std::size_t r = 0; r < m; ++r) dst[r] = src[kept[r]];
+    }
+    for (std::size_t e = 0; e < elim.size(); ++e) {
+      const Eliminated& el = elim[e];
+      const double* ci = a + el.i * n;
+      double* s = scaled.data() + e * m;
+      for (std::size_t r = 0; r < m; ++r) s[r] = ci[kept[r]] / el.d;
+      if (el.p == n || el.a == 0.0) continue;
+      double* cp = lu.data() + kept_index[el.p] * m;
+      for (std::size_t r = 0; r < m; ++r) cp[r] -= s[r] * el.a;
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      double* ck = lu.data() + k * m;
       std::size_t p = k;
-      for (std::size_t i = k + 1; i < n; ++i)
+      for (std::size_t i = k + 1; i < m; ++i)
         if (std::abs(ck[i]) > std::abs(ck[p])) p = i;
       pivot[k] = p;
-      if (ck[p] == 0.0) return k + 1;
+      if (ck[p] == 0.0) return kept[k] + 1;
       if (p != k)
-        for (std::size_t j = 0; j < n; ++j) std::swap(lu[j * n + k], lu[j * n + p]);
+        for (std::size_t j = 0; j < m; ++j) std::swap(lu[j * m + k], lu[j * m + p]);
       const double inv = 1.0 / ck[k];
-      for (std::size_t i = k + 1; i < n; ++i) ck[i] *= inv;
-      for (std::size_t j = k + 1; j < n; ++j) {
-        double* cj = lu.data() + j * n;
+      for (std::size_t i = k + 1; i < m; ++i) ck[i] *= inv;
+      for (std::size_t j = k + 1; j < m; ++j) {
+        double* cj = lu.data() + j * m;
         const double f = cj[k];
         if (f == 0.0) continue;
-        for (std::size_t i = k + 1; i < n; ++i) cj[i] -= f * ck[i];
+        for (std::size_t i = k + 1; i < m; ++i) cj[i] -= f * ck[i];
       }
     }
     return 0;
   }
 
-  void solve(double* x) const {
-    for (std::size_t k = 0; k < n; ++k)
-      if (pivot[k] != k) std::swap(x[k], x[pivot[k]]);
-    for (std::size_t k = 0; k < n; ++k) {  // L y = P b, L unit lower, by columns
-      const double* ck = lu.data() + k * n;
-      const double xk = x[k];
-      for (std::size_t i = k + 1; i < n; ++i) x[i] -= xk * ck[i];
+  void solve(double* x) {
+    double* y = work.data();
+    for (std::size_t r = 0; r < m; ++r) y[r] = x[kept[r]];
+    for (std::size_t e = 0; e < elim.size(); ++e) {
+      const double bi = x[elim[e].i];
+      const double* s = scaled.data() + e * m;
+      for (std::size_t r = 0; r < m; ++r) y[r] -= s[r] * bi;
     }
-    for (std::size_t k = n; k-- > 0;) {  // U x = y, by columns
-      const double* ck = lu.data() + k * n;
-      x[k] /= ck[k];
-      const double xk = x[k];
-      for (std::size_t i = 0; i < k; ++i) x[i] -= xk * ck[i];
+    for (std::size_t k = 0; k < m; ++k)
+      if (pivot[k] != k) std::swap(y[k], y[pivot[k]]);
+    for (std::size_t k = 0; k < m; ++k) {  // L y = P b, L unit lower, by columns
+      const double* ck = lu.data() + k * m;
+      const double yk = y[k];
+      for (std::size_t i = k + 1; i < m; ++i) y[i] -= yk * ck[i];
     }
+    for (std::size_t k = m; k-- > 0;) {  // U x = y, by columns
+      const double* ck = lu.data() + k * m;
+      y[k] /= ck[k];
+      const double yk = y[k];
+      for (std::size_t i = 0; i < k; ++i) y[i] -= yk * ck[i];
+    }
+    for (std::size_t r = 0; r < m; ++r) x[kept[r]] = y[r];
+    for (const Eliminated& el : elim)
+      x[el.i] = (x[el.i] - (el.p == n ? 0.0 : el.a * x[el.p])) / el.d;
   }
 };
 
