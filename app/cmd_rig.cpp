@@ -85,8 +85,15 @@ void run(const RigArgs& a) {
     fmt::print("CSV written to {}\n", path);
   }
   if (!a.vtk.empty()) {
-    const std::string pvd = body::write_painted_solution(*model->reduced, paint, r.modal_time,
-                                                         r.modal, a.vtk, spec.name);
+    // Stresses with the static correction of the tread and body loads (docs/rig.md), for the
+    // painted surface's pattern points.
+    std::shared_ptr<const fem::StaticCorrection> correction;
+    if (paint.component >= body::PaintComponent::SX)
+      correction = vehicle::rig_stress_correction(
+          *model, body::select_paint_surface(model->reduced->mesh, paint).nodes, progress);
+    const std::string pvd = body::write_painted_solution(
+        *model->reduced, paint, r.modal_time, r.modal, a.vtk, spec.name, correction.get(),
+        correction ? &r.modal_loads : nullptr);
     fmt::print("painted {} ({} frames) written to {}\n",
                body::paint_component_name(paint.component), r.modal.size(), pvd);
   }

@@ -255,7 +255,11 @@ PaintSurface select_paint_surface(const fem::Mesh& mesh, const PaintSpec& spec) 
 }
 
 PaintFrameValues paint_values(const fem::ReducedModel& model, const PaintSurface& surface,
-                              const PaintSpec& spec, const Eigen::VectorXd& w) {
+                              const PaintSpec& spec, const Eigen::VectorXd& w,
+                              const fem::StaticCorrection* correction,
+                              const fem::QuasiStaticLoads* loads) {
+  if ((correction == nullptr) != (loads == nullptr))
+    fail("painted solution: a stress correction needs the loads of the frame, and back");
   const auto nn = model.mesh.node_count();
   const auto nm = model.shapes.cols();
   if (model.shapes.rows() != 3 * nn)
@@ -291,7 +295,8 @@ PaintFrameValues paint_values(const fem::ReducedModel& model, const PaintSurface
       v.value(p) = spec.component == PaintComponent::USUM ? u.norm() : uf(c);
       continue;
     }
-    const Eigen::Matrix<double, 6, 1> s6 = model.stress.middleRows(6 * Eigen::Index{n}, 6) * w;
+    Eigen::Matrix<double, 6, 1> s6 = model.stress.middleRows(6 * Eigen::Index{n}, 6) * w;
+    if (correction != nullptr) correction->add_at_node(n, *loads, s6.data());
     Eigen::Matrix3d t;
     t << s6(0), s6(3), s6(5), s6(3), s6(1), s6(4), s6(5), s6(4), s6(2);
     const Eigen::Matrix3d tf = R * t * R.transpose();
@@ -330,7 +335,12 @@ PaintFrameValues paint_values(const fem::ReducedModel& model, const PaintSurface
 std::string write_painted_solution(const fem::ReducedModel& model, const PaintSpec& spec,
                                    const std::vector<double>& times,
                                    const std::vector<Eigen::VectorXd>& modal,
-                                   const std::string& dir, const std::string& name) {
+                                   const std::string& dir, const std::string& name,
+                                   const fem::StaticCorrection* correction,
+                                   const std::vector<fem::QuasiStaticLoads>* loads) {
+  if (correction != nullptr && (loads == nullptr || loads->size() != modal.size()))
+    fail("painted solution: the stress correction needs the loads of each of the {} frames",
+         modal.size());
   if (name.empty() || name.find('/') != std::string::npos)
     fail("painted solution: name '{}' must be a non-empty file stem without '/'", name);
   if (times.size() != modal.size())
@@ -358,7 +368,8 @@ std::string write_painted_solution(const fem::ReducedModel& model, const PaintSp
   for (std::size_t k = 0; k < times.size(); ++k) {
     const std::string file = fmt::format("{}_{:04d}.vtu", name, k);
     write_vtu((base / file).string(), model.mesh, surface, spec,
-              paint_values(model, surface, spec, modal[k]));
+              paint_values(model, surface, spec, modal[k], correction,
+                           correction != nullptr ? &(*loads)[k] : nullptr));
     collection += fmt::format("<DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
                               times[k], file);
   }

@@ -15,6 +15,7 @@
 
 #include "solver/fem/mesh.hpp"
 #include "solver/fem/reduced_model.hpp"
+#include "solver/fem/static_correction.hpp"
 
 namespace flexrail::body {
 
@@ -71,15 +72,24 @@ struct PaintFrameValues {
   Eigen::VectorXd value;
   Eigen::Matrix3Xd displacement;
 };
+// correction, loads: the static correction of the stresses (fem/static_correction.hpp) and the
+// quasi-static loads of the frame; both or neither (a stress component then takes the residual
+// stress of the loads at every surface point before the frame change and P1 P2 P3 PEQV; the
+// displacements are not corrected).
 PaintFrameValues paint_values(const fem::ReducedModel& model, const PaintSurface& surface,
-                              const PaintSpec& spec, const Eigen::VectorXd& w);
+                              const PaintSpec& spec, const Eigen::VectorXd& w,
+                              const fem::StaticCorrection* correction = nullptr,
+                              const fem::QuasiStaticLoads* loads = nullptr);
 
 // Writes <dir>/<name>_NNNN.vtu for frame NNNN (from 0000) and <dir>/<name>.pvd listing every
 // frame with its time; creates dir (and parents). times and modal have one entry per frame.
 // Returns the path of the .pvd. Throws on a wrong-size modal vector or an unwritable directory.
+// With a correction, loads holds one entry per frame (paint_values).
 std::string write_painted_solution(const fem::ReducedModel& model, const PaintSpec& spec,
                                    const std::vector<double>& times,
                                    const std::vector<Eigen::VectorXd>& modal,
-                                   const std::string& dir, const std::string& name);
+                                   const std::string& dir, const std::string& name,
+                                   const fem::StaticCorrection* correction = nullptr,
+                                   const std::vector<fem::QuasiStaticLoads>* loads = nullptr);
 
 }  // namespace flexrail::body

@@ -111,6 +111,23 @@ VariableEvaluator::VariableEvaluator(const fem::ReducedModel& model, MeshModel m
     }
 }
 
+void VariableEvaluator::set_static_correction(const fem::StaticCorrection* correction) {
+  if (correction != nullptr)
+    for (std::size_t i = 0; i < specs_.size(); ++i)
+      if (specs_[i].quantity == Quantity::Stress && !correction->covers(sensors_[i].node))
+        fail("variable {}: the stress correction does not hold its node's pattern point",
+             identifier(specs_[i]));
+  correction_ = correction;
+}
+
+std::vector<int> stress_sensor_patterns(const fem::ReducedModel& model,
+                                        const std::vector<VariableSpec>& specs) {
+  std::vector<std::int32_t> nodes;
+  for (const auto& v : specs)
+    if (v.quantity == Quantity::Stress) nodes.push_back(v.node - 1);
+  return fem::StaticCorrection::patterns_of(model, nodes);
+}
+
 int VariableEvaluator::add(const VariableSpec& spec) {
   const auto n = model_.mesh.node_count();
   if (spec.node < 1 || spec.node > n)
@@ -158,16 +175,19 @@ Eigen::Matrix3d rotation_y(double a) {
 // The field (vector in out[0..2] or stress tensor in out[0..5]) at the node's pattern point and
 // mesh angle α_node + offset, in SC1 components; angle receives that mesh angle.
 void VariableEvaluator::field(const Sensor& s, double offset, Quantity q, const double* u,
-                              double out[6], double& angle) const {
+                              const fem::QuasiStaticLoads* loads, double out[6],
+                              double& angle) const {
   const int nm = model_.mode_count();
   const Eigen::MatrixXd& rows = q == Quantity::Stress ? model_.stress : model_.shapes;
   const int dim = q == Quantity::Stress ? 6 : 3;
+  const bool correct = q == Quantity::Stress && correction_ != nullptr && loads != nullptr;
   auto node_value = [&](int node, double v[6]) {
     for (int c = 0; c < dim; ++c) {
       double acc = 0;
       for (int k = 0; k < nm; ++k) acc += rows(dim * node + c, k) * u[k];
       v[c] = acc;
     }
+    if (correct) correction_->add_at_node(node, *loads, v);
   };
   const auto& lay = model_.layout;
   if (offset == 0.0 || s.section < 0) {
@@ -209,7 +229,7 @@ void VariableEvaluator::field(const Sensor& s, double offset, Quantity q, const 
 }
 
 double VariableEvaluator::value(int i, double turned, const double* w, const double* wd,
-                                const double* wdd) const {
+                                const double* wdd, const fem::QuasiStaticLoads* loads) const {
   const VariableSpec& spec = specs_[static_cast<std::size_t>(i)];
   const Sensor& s = sensors_[static_cast<std::size_t>(i)];
   const double* u = spec.quantity == Quantity::Velocity       ? wd
@@ -221,7 +241,7 @@ double VariableEvaluator::value(int i, double turned, const double* w, const dou
   if (mesh_model_ == MeshModel::NonRotating && spec.sense == Sense::Lagrange) offset = turned;
   double f[6];
   double angle = 0;
-  field(s, offset, spec.quantity, u, f, angle);
+  field(s, offset, spec.quantity, u, loads, f, angle);
   // Express in the requested frame. For an Euler variable "local" means SC_c, which is SC1
   // turned back by the spin since t = 0 (rotating mesh only: a non-rotating mesh is SC_c).
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();

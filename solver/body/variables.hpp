@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "solver/fem/reduced_model.hpp"
+#include "solver/fem/static_correction.hpp"
 
 namespace flexrail::body {
 
@@ -53,6 +54,11 @@ std::string identifier(const VariableSpec& v);
 std::string description(const VariableSpec& v);
 std::string unit(const VariableSpec& v);
 
+// The layout pattern points (fem::StaticCorrection) of the stress variables among specs: the
+// pattern of each sensor node (for a node on the axis, the pattern point it is).
+std::vector<int> stress_sensor_patterns(const fem::ReducedModel& model,
+                                        const std::vector<VariableSpec>& specs);
+
 // Principal stresses (descending) and von Mises of a stress tensor given as SX SY SZ TXY TYZ TXZ.
 void principal_stresses(const double s[6], double& p1, double& p2, double& p3, double& von_mises);
 
@@ -67,7 +73,15 @@ class VariableEvaluator {
   // Value of variable i. turned: with a rotating mesh, the spin angle turned since t = 0
   // (β(t) − β(0)); with a non-rotating mesh, the total material rotation since t = 0 that the
   // remaps have moved through the mesh. w, wd, wdd: modal coordinates, rates, accelerations.
-  double value(int i, double turned, const double* w, const double* wd, const double* wdd) const;
+  // loads: with a static correction set, the quasi-static loads of the instant, whose residual
+  // response (fem/static_correction.hpp) is added to the stress tensor at every node the variable
+  // reads, before the frame change and P1 P2 P3 PEQV; nullptr adds nothing.
+  double value(int i, double turned, const double* w, const double* wd, const double* wdd,
+               const fem::QuasiStaticLoads* loads = nullptr) const;
+  // The residual stress of the tread and body loads for the stress variables (null: none). It
+  // must hold the pattern point of every stress variable (stress_sensor_patterns) and outlive
+  // this evaluator.
+  void set_static_correction(const fem::StaticCorrection* correction);
 
  private:
   struct Sensor {
@@ -80,8 +94,9 @@ class VariableEvaluator {
   std::vector<VariableSpec> specs_;
   std::vector<Sensor> sensors_;
   std::vector<int> node_section_, node_pattern_;
-  void field(const Sensor& s, double offset, Quantity q, const double* u, double out[6],
-             double& angle) const;
+  const fem::StaticCorrection* correction_ = nullptr;
+  void field(const Sensor& s, double offset, Quantity q, const double* u,
+             const fem::QuasiStaticLoads* loads, double out[6], double& angle) const;
 };
 
 }  // namespace flexrail::body

@@ -231,8 +231,15 @@ void RigidWheelRailContact::evaluate(const ContactKinematics<W>& kin, const Flex
           fcyl[2 * W + l] = fb.dot(sf[ul].er);
         }
       }
-      if (flex != nullptr)
+      if (flex != nullptr) {
         kernels::stencil_generalized_force<W>(flex->surface[s], stencil, fcyl, loads.modal.data());
+        out.stencil[s][k] = stencil;
+        for (int l = 0; l < W; ++l) {
+          out.force_t[s][k][l] = fcyl[l];
+          out.force_ly[s][k][l] = fcyl[W + l];
+          out.force_r[s][k][l] = fcyl[2 * W + l];
+        }
+      }
     }
   }
   for (int l = 0; l < W; ++l) {

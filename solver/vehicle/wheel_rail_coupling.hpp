@@ -41,6 +41,12 @@ struct WheelRailForces {
   // Contact point on the undeformed wheel in the body frame: lateral coordinate and radius [m]
   // (where a flexible wheel shares the patch force among the face nodes).
   PerPatch wheel_y, wheel_radius;
+  // Flexible wheels only: each patch's face-node stencil and its force in the contact section's
+  // cylindrical components (t, y, r), which the stencil shares among the nodes (each node takes
+  // its weight of them in its own section's frame) — the nodal tread loads of the stress
+  // correction (solver/fem/static_correction.hpp).
+  std::array<std::array<kernels::ContactStencil<W>, kPatchSlots>, 2> stencil;
+  PerPatch force_t, force_ly, force_r;
   std::array<Lane<W>, 2> q;             // vertical wheel–rail force on the wheel, Σ force_z [N]
   std::array<Lane<W>, 2> y;             // lateral wheel–rail force on the wheel, Σ force_y [N]
   std::array<Lane<W>, 2> out_of_range;  // 1 where the table lookup was clamped (derailment?)

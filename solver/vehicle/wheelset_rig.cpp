@@ -123,8 +123,9 @@ std::shared_ptr<const RigModel> build_rig_model(const RigSpec& spec,
       auto res = fem::reduce_wheelset(g, o, fem::default_cache_dir(), progress);
       reduced = std::make_shared<fem::ReducedModel>(std::move(res.analysis.model));
     }
-    if (spec.wheelset.keep_modes >= 0 && spec.wheelset.keep_modes < reduced->mode_count())
-      truncate_modes(*reduced, spec.wheelset.keep_modes);
+    m->truncated =
+        spec.wheelset.keep_modes >= 0 && spec.wheelset.keep_modes < reduced->mode_count();
+    if (m->truncated) truncate_modes(*reduced, spec.wheelset.keep_modes);
     body::ModalDamping damping;
     damping.ratio = spec.wheelset.damping_ratio;
     m->body = body::make_flexible_body(*reduced, damping);
@@ -167,8 +168,32 @@ std::shared_ptr<const RigModel> build_rig_model(const RigSpec& spec,
   if (progress) progress("contact tables");
   m->contact =
       std::make_unique<RigidWheelRailContact>(*m->wheelset_track, creep, spec.contact.friction);
-  (void)rig_sensors(*m);  // sensors are checked before any run
+  const auto sensors = rig_sensors(*m);  // sensors are checked before any run
+  if (m->reduced) {
+    std::vector<std::int32_t> nodes;
+    for (const auto& v : sensors)
+      if (v.quantity == body::Quantity::Stress) nodes.push_back(v.node - 1);
+    if (!nodes.empty()) m->stress_correction = rig_stress_correction(*m, nodes, progress);
+  }
   return m;
+}
+
+std::shared_ptr<const fem::StaticCorrection> rig_stress_correction(
+    const RigModel& model, const std::vector<std::int32_t>& nodes, const fem::Progress& progress) {
+  // The correction needs the complete Craig–Bampton basis: a truncated one (keep_modes) leaves
+  // the dropped modes' static part, which would need the bearing loads too.
+  if (!model.reduced || model.truncated || model.reduced->free_free) return nullptr;
+  const std::vector<int> patterns = fem::StaticCorrection::patterns_of(*model.reduced, nodes);
+  if (patterns.empty()) return nullptr;
+  // The journal nodes the reduction tied to the bearing centres (the file does not keep them):
+  // the generator's node sets of the same mesh.
+  const fem::WheelsetMesh wm = fem::generate_wheelset_mesh(wheelset_geometry(model.spec));
+  const auto interfaces = fem::interfaces_from_sets(wm.mesh);
+  if (!interfaces || fem::mesh_hash(wm.mesh) != model.reduced->mesh_hash)
+    fail("{}: the reduced model's mesh is not this wheelset's; cannot find its journal ties",
+         model.spec.file);
+  return std::make_shared<fem::StaticCorrection>(fem::StaticCorrection::compute(
+      *model.reduced, {(*interfaces)[0].nodes, (*interfaces)[1].nodes}, patterns, progress));
 }
 
 RigCase make_rig_case(const RigModel& model, const RigCaseOverrides& o) {
@@ -492,6 +517,37 @@ void RigDynamics<W>::rhs(double t, const double* y, double* ydot) {
 template class RigDynamics<1>;
 template class RigDynamics<kDefaultLanes>;
 
+fem::QuasiStaticLoads quasi_static_loads(const RigModel& model, const WheelRailForces<1>& f,
+                                         const double* y, const double* ydot) {
+  fem::QuasiStaticLoads out;
+  const int nm = model.nm();
+  if (model.flex)
+    for (int s = 0; s < 2; ++s)
+      for (int k = 0; k < kPatchSlots; ++k) {
+        if (!(f.normal[s][k][0] > 0)) continue;
+        const kernels::ContactStencil<1>& st = f.stencil[s][k];
+        for (int c = 0; c < 4; ++c) {
+          const double wt = st.weight[c][0];
+          if (wt == 0.0) continue;
+          fem::TreadLoad t;
+          t.wheel = s;
+          t.section = st.section[c][0];
+          t.profile_node = st.node[c][0];
+          t.force[0] = wt * f.force_t[s][k][0];
+          t.force[1] = wt * f.force_ly[s][k][0];
+          t.force[2] = wt * f.force_r[s][k][0];
+          out.tread.push_back(t);
+        }
+      }
+  const Eigen::Matrix3d a = body::orientation(y[3], y[4], y[5]);  // body -> ground
+  const auto i = static_cast<std::size_t>(nm);
+  const Eigen::Vector3d acc(ydot[6 + i], ydot[7 + i], ydot[8 + i]);
+  out.specific_force = a.transpose() * (Eigen::Vector3d(0, 0, -kGravity) - acc);
+  out.angular_velocity = Eigen::Vector3d(y[9 + i], y[10 + i], y[11 + i]);
+  out.angular_acceleration = Eigen::Vector3d(ydot[9 + i], ydot[10 + i], ydot[11 + i]);
+  return out;
+}
+
 const RigSignal* RigResult::find(const std::string& id) const {
   for (const auto& s : signals)
     if (s.id == id) return &s;
@@ -664,6 +720,7 @@ RigResult run_rig(const RigModel& model, const RigCase& rc, int modal_every) {
       eval->add(v);
       res.signals.push_back({body::identifier(v), body::unit(v), body::description(v), {}});
     }
+    eval->set_static_correction(model.stress_correction.get());
   }
 
   double turned = 0.0;  // Lagrange: spin since t = 0; Euler: rotation moved through the mesh
@@ -716,15 +773,22 @@ RigResult run_rig(const RigModel& model, const RigCase& rc, int modal_every) {
       const double* w = y.data() + 6;
       const double* wd = y.data() + 12 + nm;
       const double* wdd = ydot.data() + 12 + nm;
+      fem::QuasiStaticLoads qs;
+      const fem::QuasiStaticLoads* qs_ptr = nullptr;
+      if (model.stress_correction) {
+        qs = quasi_static_loads(model, f, y.data(), ydot.data());
+        qs_ptr = &qs;
+      }
       for (std::size_t i = 0; i < sensors.size(); ++i)
         res.signals[first_sensor + i].values.push_back(
-            eval->value(static_cast<int>(i), turned, w, wd, wdd));
+            eval->value(static_cast<int>(i), turned, w, wd, wdd, qs_ptr));
     }
     for (double v : y)
       if (!std::isfinite(v)) fail("rig: t = {:.4f} s: the state is not finite", t);
     if (modal_every > 0 && nm > 0 && res.time.size() % static_cast<std::size_t>(modal_every) == 0) {
       res.modal_time.push_back(t);
       res.modal.push_back(Eigen::Map<const Eigen::VectorXd>(y.data() + 6, nm));
+      res.modal_loads.push_back(quasi_static_loads(model, dyn.forces(), y.data(), ydot.data()));
     }
     res.time.push_back(t);
   };

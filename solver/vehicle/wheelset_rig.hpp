@@ -25,6 +25,7 @@
 #include "solver/fem/eigen_solver.hpp"
 #include "solver/fem/euler_maps.hpp"
 #include "solver/fem/reduced_model.hpp"
+#include "solver/fem/static_correction.hpp"
 #include "solver/io/time_series_file.hpp"
 #include "solver/track/geometry.hpp"
 #include "solver/track/irregularity_profile.hpp"
@@ -47,6 +48,11 @@ struct RigModel {
   std::unique_ptr<FlexibleWheels> flex;            // null for the rigid wheelset
   std::optional<fem::EulerMaps> euler;             // Euler approach only
   std::array<Eigen::Vector3d, 2> bearing;          // bearing centres, body frame
+  bool truncated = false;                          // keep_modes dropped modes of the basis
+  // Quasi-static residual stress of the tread and body loads at the stress sensors' pattern
+  // points (docs/rig.md "Stress correction"); null for the rigid wheelset, a model without stress
+  // sensors, or a truncated basis (keep_modes).
+  std::shared_ptr<const fem::StaticCorrection> stress_correction;
   double nominal_radius = 0;
   int nm() const { return body.nm(); }
   int state_size() const { return body.state_size(); }
@@ -127,6 +133,7 @@ struct RigResult {
   // Modal coordinates every `modal_every` samples (for painting), with their times.
   std::vector<double> modal_time;
   std::vector<Eigen::VectorXd> modal;
+  std::vector<fem::QuasiStaticLoads> modal_loads;  // the stress correction's loads at those times
   const RigSignal* find(const std::string& id) const;
 };
 
@@ -138,5 +145,19 @@ RigResult run_rig(const RigModel& model, const RigCase& rig_case, int modal_ever
 
 // The sensor variables of the spec (single nodes and rings), validated against the model.
 std::vector<body::VariableSpec> rig_sensors(const RigModel& model);
+
+// The static stress correction of a flexible rig model at the given mesh nodes (0-based; the
+// pattern points they lie on are computed), or null when the model cannot have one: the rigid
+// wheelset, a free-free or truncated (keep_modes) basis. build_rig_model makes the sensors' one.
+std::shared_ptr<const fem::StaticCorrection> rig_stress_correction(
+    const RigModel& model, const std::vector<std::int32_t>& nodes,
+    const fem::Progress& progress = {});
+
+// The loads of the stress correction at state y with derivative ydot (lane 0 of forces, the
+// forces of RigDynamics::rhs(t, y, ydot)): each touching patch's force on its stencil's face
+// nodes as the contact puts it on the modes, and the body force per unit mass of gravity and the
+// rigid frame's motion, in body components.
+fem::QuasiStaticLoads quasi_static_loads(const RigModel& model, const WheelRailForces<1>& forces,
+                                         const double* y, const double* ydot);
 
 }  // namespace flexrail::vehicle

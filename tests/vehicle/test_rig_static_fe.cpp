@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -139,14 +140,19 @@ struct StaticComparison {
   double ring_stress = 0;                       // stress group error over the ring
   double fe_residual = 0;                       // of the full solve, every dof
   double sz_fe = 0, sz_rig = 0;  // radial stress SZ at the sensor above the contact [Pa]
+  // With the static correction (the rig's stress variables): ring group error (6 components),
+  // SZ above the contact, and the worst von Mises error over the ring relative to its maximum.
+  double ring_stress_corrected = 0, sz_corrected = 0, peqv_corrected = 0;
+  bool corrected = false;  // the rig built a stress correction
 };
 
 // The rig at `speed` with a Craig–Bampton cut-off `max_frequency` (or `mode_count` fixed-interface
 // modes) on the coarse 30° test mesh: its static equilibrium, every load on the wheelset as nodal
 // loads, and the full FE solve.
-StaticComparison compare_with_full_fe(double speed, double max_frequency, int mode_count = 0) {
+StaticComparison compare_with_full_fe(double speed, double max_frequency, int mode_count = 0,
+                                      Approach approach = Approach::Lagrange) {
   StaticComparison out;
-  RigSpec spec = test::coarse_rig(Approach::Lagrange);
+  RigSpec spec = test::coarse_rig(approach);
   spec.run.speed = speed;
   spec.wheelset.max_frequency = max_frequency;
   spec.wheelset.mode_count = mode_count;
@@ -158,7 +164,13 @@ StaticComparison compare_with_full_fe(double speed, double max_frequency, int mo
   ring.quantities = {body::Quantity::Displacement};
   ring.components = {body::Component::X};
   ring.senses = {body::Sense::Lagrange};
-  spec.rings = {ring};
+  // The same ring's stress tensor (SC1) and von Mises, the rig's stress variables.
+  SensorRing stress_ring = ring;
+  stress_ring.quantities = {body::Quantity::Stress};
+  stress_ring.components = {body::Component::SX,  body::Component::SY,  body::Component::SZ,
+                            body::Component::TXY, body::Component::TYZ, body::Component::TXZ,
+                            body::Component::PEQV};
+  spec.rings = {ring, stress_ring};
   const auto model = build_rig_model(spec);
   const RigModel& m = *model;
   const fem::ReducedModel& red = *m.reduced;
@@ -254,7 +266,8 @@ StaticComparison compare_with_full_fe(double speed, double max_frequency, int mo
 
   // Sensors: the web ring and the axle node nearest mid-span.
   std::vector<int> ring_nodes;
-  for (const auto& v : rig_sensors(m)) ring_nodes.push_back(v.node - 1);
+  for (const auto& v : rig_sensors(m))
+    if (v.quantity == body::Quantity::Displacement) ring_nodes.push_back(v.node - 1);
   EXPECT_EQ(ring_nodes.size(), 12u);
   int axle = -1;
   for (Eigen::Index k = 0; k < n; ++k)
@@ -265,18 +278,55 @@ StaticComparison compare_with_full_fe(double speed, double max_frequency, int mo
   for (const int k : ring_nodes) ring_max = std::max(ring_max, u_fe.segment<3>(3 * k).norm());
   const Eigen::VectorXd s_rig = red.stress * w;
   const Eigen::VectorXd s_fe = fem::stress_modes(mesh, red.material, u_fe);
+  // The rig's stress variables as run_rig records them: modal stress plus the static correction
+  // of the loads at this state (the same RHS evaluation as the loads above).
+  Eigen::VectorXd s_cor = s_rig;
+  std::vector<double> peqv_cor(ring_nodes.size(), 0.0);
+  out.corrected = m.stress_correction != nullptr;
+  {
+    body::VariableEvaluator ev(red, approach == Approach::Euler ? body::MeshModel::NonRotating
+                                                                : body::MeshModel::Rotating);
+    std::vector<body::VariableSpec> stress_specs;
+    for (const auto& v : rig_sensors(m))
+      if (v.quantity == body::Quantity::Stress) ev.add(v), stress_specs.push_back(v);
+    ev.set_static_correction(m.stress_correction.get());
+    const fem::QuasiStaticLoads qs = quasi_static_loads(m, dyn.forces(), y, ydot.data());
+    const double* wd = y + 12 + nm;
+    const double* wdd = ydot.data() + 12 + nm;
+    for (std::size_t i = 0; i < stress_specs.size(); ++i) {
+      const auto& v = stress_specs[i];
+      const auto it = std::find(ring_nodes.begin(), ring_nodes.end(), v.node - 1);
+      const auto r = static_cast<std::size_t>(it - ring_nodes.begin());
+      const double val = ev.value(static_cast<int>(i), 0.0, y + 6, wd, wdd, &qs);
+      const int c = static_cast<int>(v.component) - static_cast<int>(body::Component::SX);
+      if (c < 6)
+        s_cor[6 * (v.node - 1) + c] = val;
+      else
+        peqv_cor[r] = val;
+    }
+  }
   std::printf(
       "  web ring (y %.3f m, rho %.3f m) [um, MPa]:\n    angle  |u_FE|  u_rig-u_FE/ring max   "
-      "SZ_FE  SZ_rig\n",
+      "SZ_FE  SZ_rig SZ_corr  PEQV_FE PEQV_corr\n",
       mesh.nodes(ring_nodes[0], 1),
       std::hypot(mesh.nodes(ring_nodes[0], 0), mesh.nodes(ring_nodes[0], 2)));
+  double peqv_max = 0, peqv_err = 0;
   for (std::size_t i = 0; i < ring_nodes.size(); ++i) {
     const int k = ring_nodes[i];
     const double e = (u_rig.segment<3>(3 * k) - u_fe.segment<3>(3 * k)).norm() / ring_max;
     out.worst_sensor = std::max(out.worst_sensor, e);
-    std::printf("    %3zu  %8.3f  %.2e  %7.3f %7.3f\n", 30 * i, 1e6 * u_fe.segment<3>(3 * k).norm(),
-                e, 1e-6 * s_fe[6 * k + 2], 1e-6 * s_rig[6 * k + 2]);
+    double p1, p2, p3, vm_fe;
+    const Eigen::Matrix<double, 6, 1> sk = s_fe.segment<6>(6 * k);
+    body::principal_stresses(sk.data(), p1, p2, p3, vm_fe);
+    peqv_max = std::max(peqv_max, vm_fe);
+    peqv_err = std::max(peqv_err, std::abs(peqv_cor[i] - vm_fe));
+    std::printf("    %3zu  %8.3f  %.2e  %7.3f %7.3f %7.3f  %7.3f %7.3f\n", 30 * i,
+                1e6 * u_fe.segment<3>(3 * k).norm(), e, 1e-6 * s_fe[6 * k + 2],
+                1e-6 * s_rig[6 * k + 2], 1e-6 * s_cor[6 * k + 2], 1e-6 * vm_fe, 1e-6 * peqv_cor[i]);
   }
+  out.peqv_corrected = peqv_err / peqv_max;
+  out.ring_stress_corrected = group_error(s_cor, s_fe, ring_nodes, 6);
+  out.sz_corrected = s_cor[6 * ring_nodes[0] + 2];
   out.ring = group_error(u_rig, u_fe, ring_nodes);
   out.axle = (u_rig.segment<3>(3 * axle) - u_fe.segment<3>(3 * axle)).norm() /
              u_fe.segment<3>(3 * axle).norm();
@@ -285,9 +335,10 @@ StaticComparison compare_with_full_fe(double speed, double max_frequency, int mo
   out.sz_rig = s_rig[6 * ring_nodes[0] + 2];
   std::printf(
       "  displacement: ring group error %.2e, worst sensor %.2e of the ring max; axle mid-span "
-      "(|u_FE| %.1f um) %.2e\n  stress (6 components): ring group error %.2e\n",
-      out.ring, out.worst_sensor, 1e6 * u_fe.segment<3>(3 * axle).norm(), out.axle,
-      out.ring_stress);
+      "(|u_FE| %.1f um) %.2e\n  stress (6 components): ring group error %.2e modal, %.2e "
+      "corrected; PEQV corrected worst %.2e of the ring max\n",
+      out.ring, out.worst_sensor, 1e6 * u_fe.segment<3>(3 * axle).norm(), out.axle, out.ring_stress,
+      out.ring_stress_corrected, out.peqv_corrected);
   return out;
 }
 
@@ -362,6 +413,42 @@ TEST(RigStatic, StandstillWebStressesNeedModesFarAboveTheCutOff) {
   EXPECT_LT(c.ring, kStaticBound);
   EXPECT_NEAR(c.sz_rig, c.sz_fe, 0.02 * std::abs(c.sz_fe));
   EXPECT_LT(c.ring_stress, 0.10);
+}
+
+// The static correction (solver/fem/static_correction.hpp) adds to the modal stresses the
+// residual response of the loads the rig puts on the interior of the mesh: the contact forces on
+// the stencils' face nodes and the body forces (gravity, the rigid frame's acceleration and spin).
+// The full FE solve gets the same nodal loads, so the corrected stress is the full solve's up to
+// what differs between the two problems: the inertia relief of the small unbalanced resultant
+// (KINSOL's residual and the sub-newton creep forces at standstill) and round-off. Bound 1e-3 of
+// the quantity: far below any discretization error, and 100 times the measured agreement (below).
+constexpr double kCorrectedBound = 1e-3;
+
+TEST(RigStatic, StandstillWebStressesWithTheStaticCorrectionMatchTheFullFeSolve) {
+  for (const double cut_off : {1000.0, 2500.0}) {
+    const StaticComparison c = compare_with_full_fe(1e-6, cut_off);
+    ASSERT_TRUE(c.corrected);
+    EXPECT_NEAR(c.sz_corrected, c.sz_fe, kCorrectedBound * std::abs(c.sz_fe));
+    EXPECT_LT(c.ring_stress_corrected, kCorrectedBound);
+    EXPECT_LT(c.peqv_corrected, kCorrectedBound);
+  }
+}
+
+TEST(RigStatic, StandstillWebStressesOfTheEulerModelWithTheStaticCorrection) {
+  const StaticComparison c = compare_with_full_fe(1e-6, 2500, 0, Approach::Euler);
+  ASSERT_TRUE(c.corrected);
+  EXPECT_LT(c.ring, kStaticBound);
+  EXPECT_NEAR(c.sz_corrected, c.sz_fe, kCorrectedBound * std::abs(c.sz_fe));
+  EXPECT_LT(c.ring_stress_corrected, kCorrectedBound);
+  EXPECT_LT(c.peqv_corrected, kCorrectedBound);
+}
+
+TEST(RigStatic, RollingStartWebStressesWithTheStaticCorrection) {
+  const StaticComparison c = compare_with_full_fe(80 / 3.6, 1000);
+  ASSERT_TRUE(c.corrected);
+  EXPECT_NEAR(c.sz_corrected, c.sz_fe, kCorrectedBound * std::abs(c.sz_fe));
+  EXPECT_LT(c.ring_stress_corrected, kCorrectedBound);
+  EXPECT_LT(c.peqv_corrected, kCorrectedBound);
 }
 
 }  // namespace
