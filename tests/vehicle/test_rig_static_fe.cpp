@@ -345,6 +345,17 @@ StaticComparison compare_with_full_fe(double speed, double max_frequency, int mo
 // The acceptance bound of issue 6 on the static deformation at the sensors: 2%.
 constexpr double kStaticBound = 0.02;
 
+// The static correction (solver/fem/static_correction.hpp) adds to the modal stresses the
+// residual response of the loads the rig puts on the interior of the mesh: the contact forces on
+// the stencils' face nodes and the body forces (gravity, the rigid frame's acceleration and spin).
+// The full FE solve gets the same nodal loads, so the corrected stress is the full solve's up to
+// what differs between the two linear problems: KINSOL's residual, the inertia relief of the
+// sub-newton unbalanced resultant, and at speed the spin softening (the full solve iterates the
+// centrifugal load of x + u, the correction takes that of x). Measured: 4e-7 (ring, 6
+// components) and 1e-7 (von Mises) at standstill, 2e-5 at 80 km/h. Bound 1e-4 of the quantity,
+// five times the worst measured and far below any discretization error.
+constexpr double kCorrectedBound = 1e-4;
+
 // At (practically) standstill the loads are the axle load alone: normal contact forces, the box
 // loads and gravity. The rig needs a rolling speed V > 0; at 1e-6 m/s the creepages, slip over
 // max(V, 0.01 m/s), are 1e-4 of their rolling values and the creep forces under 1 N. On the 1 kHz
@@ -413,16 +424,14 @@ TEST(RigStatic, StandstillWebStressesNeedModesFarAboveTheCutOff) {
   EXPECT_LT(c.ring, kStaticBound);
   EXPECT_NEAR(c.sz_rig, c.sz_fe, 0.02 * std::abs(c.sz_fe));
   EXPECT_LT(c.ring_stress, 0.10);
+  // Corrected: the loaded sensor exact (kCorrectedBound), the ring within 1 % (measured 2.3e-3):
+  // a mode count, unlike a frequency cut-off, can keep one mode of a degenerate nodal-diameter
+  // pair and drop its partner, and then the kept fixed-interface modes are not cyclically
+  // symmetric as the correction's section-0 rows assume (docs/rig.md "Stress correction").
+  ASSERT_TRUE(c.corrected);
+  EXPECT_NEAR(c.sz_corrected, c.sz_fe, kCorrectedBound * std::abs(c.sz_fe));
+  EXPECT_LT(c.ring_stress_corrected, 0.01);
 }
-
-// The static correction (solver/fem/static_correction.hpp) adds to the modal stresses the
-// residual response of the loads the rig puts on the interior of the mesh: the contact forces on
-// the stencils' face nodes and the body forces (gravity, the rigid frame's acceleration and spin).
-// The full FE solve gets the same nodal loads, so the corrected stress is the full solve's up to
-// what differs between the two problems: the inertia relief of the small unbalanced resultant
-// (KINSOL's residual and the sub-newton creep forces at standstill) and round-off. Bound 1e-3 of
-// the quantity: far below any discretization error, and 100 times the measured agreement (below).
-constexpr double kCorrectedBound = 1e-3;
 
 TEST(RigStatic, StandstillWebStressesWithTheStaticCorrectionMatchTheFullFeSolve) {
   for (const double cut_off : {1000.0, 2500.0}) {
