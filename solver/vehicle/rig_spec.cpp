@@ -9,6 +9,7 @@
 
 #include "common/error.hpp"
 #include "common/paths.hpp"
+#include "solver/track/rail_model.hpp"
 
 namespace flexrail::vehicle {
 
@@ -152,10 +153,42 @@ void read_wheelset(const Reader& r, const YAML::Node& n, RigWheelsetSpec& w) {
   w.quadratic_remap = remap == "quadratic";
 }
 
+// The inertial rail's parameters: the Winkler-beam equivalent of a rail-model file (default the
+// shipped 60E1 on ballast), then any explicit value of the map 'inertial_rail'.
+void read_inertial_rail(const Reader& r, const YAML::Node& n, RigTrackSpec& t) {
+  t.rail_file = r.file(n, "rail_file");
+  if (t.rail_file.empty()) t.rail_file = data_path("tracks/rail-60e1-ballasted.yaml");
+  track::RailSection section;
+  track::RailSupport support;
+  try {
+    track::read_rail_yaml(t.rail_file, section, support);
+    t.inertial = track::equivalent_inertial_rail(section, support);
+  } catch (const Error& e) {
+    fail("{}: key 'rail_file': {}", r.at(n["rail_file"] ? n["rail_file"] : n), e.what());
+  }
+  const YAML::Node m = n["inertial_rail"];
+  if (!m) return;
+  r.keys(m,
+         {"mass_lateral", "mass_vertical", "roll_inertia", "k_lateral", "c_lateral", "k_vertical",
+          "c_vertical", "k_roll", "c_roll"},
+         "track.inertial_rail");
+  auto& p = t.inertial;
+  p.mass_lateral = r.positive(m, "mass_lateral", p.mass_lateral);
+  p.mass_vertical = r.positive(m, "mass_vertical", p.mass_vertical);
+  p.roll_inertia = r.positive(m, "roll_inertia", p.roll_inertia);
+  p.k_lateral = r.positive(m, "k_lateral", p.k_lateral);
+  p.k_vertical = r.positive(m, "k_vertical", p.k_vertical);
+  p.k_roll = r.positive(m, "k_roll", p.k_roll);
+  p.c_lateral = r.non_negative(m, "c_lateral", p.c_lateral);
+  p.c_vertical = r.non_negative(m, "c_vertical", p.c_vertical);
+  p.c_roll = r.non_negative(m, "c_roll", p.c_roll);
+}
+
 void read_track(const Reader& r, const YAML::Node& n, RigTrackSpec& t) {
   r.keys(n,
-         {"kind", "file", "radius", "cant", "hand", "lead", "transition", "rail_model",
-          "irregularity", "irregularity_file", "seed", "realization", "start", "frame_base"},
+         {"kind", "file", "radius", "cant", "hand", "lead", "transition", "rail_model", "rail_file",
+          "inertial_rail", "irregularity", "irregularity_file", "seed", "realization", "start",
+          "frame_base"},
          "track");
   t.kind = r.text(n, "kind", t.kind);
   if (t.kind == "file") {
@@ -173,11 +206,14 @@ void read_track(const Reader& r, const YAML::Node& n, RigTrackSpec& t) {
     fail("{}: key 'kind': '{}' (expected straight, curve or file)", r.at(n["kind"]), t.kind);
   }
   t.rail_model = r.text(n, "rail_model", t.rail_model);
-  if (t.rail_model != "massless")
-    fail(
-        "{}: key 'rail_model': '{}': the rig couples the massless rail only (the inertial rail "
-        "is not coupled to the rig yet)",
-        r.at(n["rail_model"]), t.rail_model);
+  if (t.rail_model != "massless" && t.rail_model != "inertial")
+    fail("{}: key 'rail_model': '{}' (expected massless or inertial)", r.at(n["rail_model"]),
+         t.rail_model);
+  if (t.rail_model == "inertial") {
+    read_inertial_rail(r, n, t);
+  } else if (n["rail_file"] || n["inertial_rail"]) {
+    fail("{}: keys 'rail_file' and 'inertial_rail' need 'rail_model: inertial'", r.at(n));
+  }
   t.irregularity = r.text(n, "irregularity", t.irregularity);
   t.irregularity_file = r.file(n, "irregularity_file");
   if (!t.irregularity_file.empty() && t.irregularity != "none")
@@ -317,6 +353,13 @@ RigSpec read_rig_yaml(const std::string& path) {
     }
   }
   return s;
+}
+
+kernels::track::InertialRailParameters default_inertial_rail() {
+  track::RailSection section;
+  track::RailSupport support;
+  track::read_rail_yaml(data_path("tracks/rail-60e1-ballasted.yaml"), section, support);
+  return track::equivalent_inertial_rail(section, support);
 }
 
 }  // namespace flexrail::vehicle

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "kernels/track/rail_kernels.hpp"
 #include "solver/body/variables.hpp"
 #include "solver/integrate/ode_integrator.hpp"
 
@@ -47,7 +48,14 @@ struct RigTrackSpec {
   double radius = 0, cant = 0;        // curve: m, m (rise of the outer rail)
   int hand = 1;                       // curve: +1 left, -1 right
   double lead = 20, transition = 50;  // curve: straight before, each transition [m]
+  // massless: the rails are the design line plus the irregularities. inertial: under each wheel
+  // a rail mass on springs and dampers to its massless position (kernels/track/rail_kernels.hpp),
+  // with the parameters of the rail-model file rail_file (default the shipped
+  // tracks/rail-60e1-ballasted.yaml, by the Winkler-beam equivalence of
+  // solver/track/rail_model.hpp) and the explicit overrides of the map 'inertial_rail'.
   std::string rail_model = "massless";
+  std::string rail_file;                            // inertial: the rail-model file used
+  kernels::track::InertialRailParameters inertial;  // inertial: the parameters per rail
   // Irregularities: none, a spectrum name (erri-low, erri-high, fra-1..6) or a CSV file.
   std::string irregularity = "none";
   std::string irregularity_file;
@@ -100,5 +108,9 @@ struct RigSpec {
 };
 
 RigSpec read_rig_yaml(const std::string& path);
+
+// The inertial rail of the shipped rail-model file tracks/rail-60e1-ballasted.yaml (60E1 on
+// ballast, Winkler-beam equivalence; docs/track.md "Rail models"): the rig's default.
+kernels::track::InertialRailParameters default_inertial_rail();
 
 }  // namespace flexrail::vehicle

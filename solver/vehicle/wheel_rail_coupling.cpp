@@ -117,12 +117,22 @@ void RigidWheelRailContact::evaluate(const ContactKinematics<W>& kin, const Flex
         q.extra_roll[l] = side * rot.x();
       }
     }
+    // A rolled rail (inertial rail): the wheel's pose in the rail's own frame, turned by the
+    // rail's roll about its profile origin (pair coordinates mirror the right side, so the roll
+    // there is side θ). On a massless rail θ = 0 and this is the unturned pose exactly. The
+    // flexible profile offsets above stay in the rails' frame (µm × mrad: second order).
+    std::array<double, W> rail_c, rail_s;
     for (int l = 0; l < W; ++l) {
       const double dy = kin.ry[l] - kin.rail_dy[s][l];
       const PairPose pose = track_.pair_pose(s, dy, kin.roll[l]);
-      q.shift[l] = pose.shift;
-      q.roll[l] = pose.roll;
-      q.height[l] = track_.wheel_origin_height(s, kin.rz[l] - kin.rail_dz[s][l], kin.roll[l]);
+      const double h = track_.wheel_origin_height(s, kin.rz[l] - kin.rail_dz[s][l], kin.roll[l]);
+      const double th = side * kin.rail_roll[s][l];
+      const auto ul = static_cast<std::size_t>(l);
+      rail_c[ul] = std::cos(th);
+      rail_s[ul] = std::sin(th);
+      q.shift[l] = pose.shift * rail_c[ul] + h * rail_s[ul];
+      q.roll[l] = pose.roll - th;
+      q.height[l] = h * rail_c[ul] - pose.shift * rail_s[ul];
       q.yaw[l] = side * kin.yaw[l];
     }
     GeometryResult<W> g;
@@ -130,6 +140,7 @@ void RigidWheelRailContact::evaluate(const ContactKinematics<W>& kin, const Flex
     out.out_of_range[s] = g.out_of_range;
     out.q[s] = Lane<W>{};
     out.y[s] = Lane<W>{};
+    out.rail_moment[s] = Lane<W>{};
     for (int k = 0; k < kPatchSlots; ++k) {
       const PatchGeometry<W>& p = g.patch[static_cast<std::size_t>(k)];
       HertzPatch<W> h;
@@ -138,26 +149,34 @@ void RigidWheelRailContact::evaluate(const ContactKinematics<W>& kin, const Flex
       ContactFrameLanes<W> f{};
       ContactMotion<W> m{};
       Vec3Lanes<W> r;
+      // Contact point from the rail's profile origin, rails' frame, pair coordinates.
+      std::array<double, W> ly, lz;
       for (int l = 0; l < W; ++l) {
-        const double sg = std::sin(p.angle[l]), cg = std::cos(p.angle[l]);
+        const auto ul = static_cast<std::size_t>(l);
+        ly[ul] = p.rail_y[l] * rail_c[ul] - p.rail_z[l] * rail_s[ul];
+        lz[ul] = p.rail_y[l] * rail_s[ul] + p.rail_z[l] * rail_c[ul];
+        const double angle = p.angle[l] + side * kin.rail_roll[s][l];
+        const double sg = std::sin(angle), cg = std::cos(angle);
         f.t1.x[l] = 1;
         f.n.y[l] = -side * sg;
         f.n.z[l] = cg;
         f.t2.y[l] = cg;
         f.t2.z[l] = side * sg;
         r.x[l] = p.longitudinal[l];
-        r.y[l] = side * (track_.rail_origin(s) + p.rail_y[l]) + kin.rail_dy[s][l] - kin.ry[l];
-        r.z[l] = p.rail_z[l] + kin.rail_dz[s][l] - kin.rz[l];
+        r.y[l] = side * (track_.rail_origin(s) + ly[ul]) + kin.rail_dy[s][l] - kin.ry[l];
+        r.z[l] = lz[ul] + kin.rail_dz[s][l] - kin.rz[l];
         m.relative_angular_velocity.x[l] = kin.omega.x[l];
         m.relative_angular_velocity.y[l] = kin.omega.y[l];
         m.relative_angular_velocity.z[l] = kin.omega.z[l];
         m.rolling_speed[l] = rolling_speed[l];
       }
-      // The wheel point's rigid-body velocity minus the rail's own (irregularity) velocity.
+      // The wheel point's rigid-body velocity minus the rail's own (irregularity, or the rail
+      // mass's translation and roll about its profile origin).
       rigid_point_velocity<W>(kin.vel, kin.omega, r, m.relative_velocity);
       for (int l = 0; l < W; ++l) {
-        m.relative_velocity.y[l] -= kin.rail_vy[s][l];
-        m.relative_velocity.z[l] -= kin.rail_vz[s][l];
+        const auto ul = static_cast<std::size_t>(l);
+        m.relative_velocity.y[l] -= kin.rail_vy[s][l] - kin.rail_vroll[s][l] * lz[ul];
+        m.relative_velocity.z[l] -= kin.rail_vz[s][l] + kin.rail_vroll[s][l] * side * ly[ul];
       }
       // Flexible wheel: the face nodes around the contact point and its flexible velocity.
       kernels::ContactStencil<W> stencil;
@@ -215,6 +234,10 @@ void RigidWheelRailContact::evaluate(const ContactKinematics<W>& kin, const Flex
         out.wheel_radius[s][k][l] = p.rolling_radius[l];
         out.q[s][l] += gz;
         out.y[s][l] += gy;
+        // The rail takes −(gx, gy, gz) at (side ly, lz) from its profile origin (n_x = 0: the
+        // spin moment has no X part).
+        out.rail_moment[s][l] -=
+            side * ly[static_cast<std::size_t>(l)] * gz - lz[static_cast<std::size_t>(l)] * gy;
         force.x[l] += gx;
         force.y[l] += gy;
         force.z[l] += gz;

@@ -44,19 +44,26 @@ struct WheelRailForces {
   std::array<Lane<W>, 2> q;             // vertical wheel–rail force on the wheel, Σ force_z [N]
   std::array<Lane<W>, 2> y;             // lateral wheel–rail force on the wheel, Σ force_y [N]
   std::array<Lane<W>, 2> out_of_range;  // 1 where the table lookup was clamped (derailment?)
+  // Moment about the X axis through each rail's profile origin of the wheel's forces ON the rail
+  // (the inertial rail's roll load M_x; the rail's force is −(0, y, q)) [N m].
+  std::array<Lane<W>, 2> rail_moment;
 };
 
 // The wheelset as the contact sees it, per lane, in the rails' frame (the local track frame:
 // X along the rails, Y left in their plane, Z normal to it; the rails' undisturbed top at Z = 0):
 // orientation body -> rails' frame, position of the body origin and its yaw and roll there,
 // velocity of the body origin and angular velocity (rails' frame components), and each rail's
-// own displacement and velocity (irregularities on a massless rail), per side (0 left, 1 right).
+// own displacement and velocity (irregularities on a massless rail; the rail mass's state on an
+// inertial rail), per side (0 left, 1 right): the lateral and vertical displacement of the rail
+// profile's origin and the roll of the profile about the X axis through it (zero on a massless
+// rail), and their rates.
 template <int W>
 struct ContactKinematics {
   std::array<Eigen::Matrix3d, W> a;
   Lane<W> ry{}, rz{}, yaw{}, roll{};
   contact::Vec3Lanes<W> vel{}, omega{};
   std::array<Lane<W>, 2> rail_dy{}, rail_dz{}, rail_vy{}, rail_vz{};
+  std::array<Lane<W>, 2> rail_roll{}, rail_vroll{};
 };
 
 // A flexible wheel's contact data (manual 28.3.2–28.3.3.1): the rolling surface with its mode

@@ -145,6 +145,19 @@ std::shared_ptr<const RigModel> build_rig_model(const RigSpec& spec,
     m->reduced = reduced;
   }
   m->rigid = body::rigid_version(m->body);
+  m->inertial_rail = spec.track.rail_model == "inertial";
+  if (m->inertial_rail) {
+    m->rail_params = spec.track.inertial;
+    const auto& p = m->rail_params;
+    if (!(p.mass_lateral > 0 && p.mass_vertical > 0 && p.roll_inertia > 0 && p.k_lateral > 0 &&
+          p.k_vertical > 0 && p.k_roll > 0 && p.c_lateral >= 0 && p.c_vertical >= 0 &&
+          p.c_roll >= 0))
+      fail(
+          "{}: inertial rail: masses ({}, {} kg), roll inertia ({} kg m^2) and stiffnesses ({}, "
+          "{} N/m, {} N m/rad) must be positive, dampings ({}, {}, {}) not negative",
+          spec.file, p.mass_lateral, p.mass_vertical, p.roll_inertia, p.k_lateral, p.k_vertical,
+          p.k_roll, p.c_lateral, p.c_vertical, p.c_roll);
+  }
 
   contact::ReadOptions ro;
   m->wheel = std::make_unique<contact::Profile>(contact::load_wheel_profile(g.profile, ro));
@@ -242,70 +255,143 @@ RigCase make_rig_case(const RigModel& model, const RigCaseOverrides& o) {
 
 namespace {
 
-// The rig's static state (KINSOL): axle height, roll and every modal coordinate
-// such that the vertical, roll and modal accelerations vanish under the loads of the rolling
-// wheelset, starting from the rigid equilibrium with no deformation. The suspension frame stays
-// at the rigid equilibrium height.
+// The rig's steady rolling state (KINSOL) at t = 0: the wheelset rides rigidly with the
+// track-following frame T (velocity of its point ρ = (x, y, z) in T: V_O + T (ω_T × ρ); body
+// angular velocity Aᵀ T ω_T + Ω e_y) and spins at Ω about its axle, the modes at rest and
+// deformed, the inertial rails at rest on their massless position plus their deflection. The
+// unknowns are ρ, yaw, roll, Ω, the modal coordinates and the rails' (y, z, roll); the residuals
+// the accelerations relative to that steady motion: the translational one minus the steady
+// a_O + T (ω_T × (ω_T × ρ)), the body-frame angular one minus the steady −Ω e_y × (Aᵀ T ω_T)
+// (the spin axis turned with the frame), scaled to forces and moments, the modal and the rail
+// accelerations. ω_T is taken constant (straight track or the circular arc; a start in a
+// transition or a cant ramp leaves the small terms of its rate out). The spin angle stays 0.
+// The suspension frame's height is updated so that the vertical springs carry nothing.
 void rig_equilibrium(const RigModel& model, const RigCase& rc, const track::TrackFrame& fr,
                      const std::array<double, 12>& e, RigStart& st) {
   const int nm = model.nm();
+  const int nr = model.inertial_rail ? 6 : 0;  // rail unknowns: (y, z, roll) per rail
+  const int base = model.rail_offset();
   std::vector<double> y = st.state, ydot(y.size());
   const auto& x = model.body.inertia.xx0;
-  const double roll_inertia = x[1][1] + x[2][2];
+  // J = tr(X) I − X of the undeformed body (residual scales only).
+  const double jx = x[1][1] + x[2][2], jy = x[0][0] + x[2][2], jz = x[0][0] + x[1][1];
   const double mass = model.body.inertia.mass;
+  const Eigen::Matrix3d& tr = fr.rotation;
+  const Eigen::Vector3d omega_t = tr * fr.angular_velocity;  // ground components
+  // The massless rails under the wheels at the start (the inertial rails' spring anchors).
+  std::array<kernels::track::RailKinematics<1>, 2> ground{};
+  if (rc.irregularities) {
+    Lane<1> sw, vw;
+    sw[0] = rc.start + e[0];
+    vw[0] = rc.speed;
+    kernels::track::massless_rails<1>(rc.irregularities->view(), sw, vw, ground[0], ground[1]);
+  }
   RigDynamics<1>* current = nullptr;
+  const auto ix = [](int i) { return static_cast<std::size_t>(i); };
   auto place = [&](const double* u) {
-    const Eigen::Matrix3d a = fr.rotation * body::orientation(e[3], u[1], e[5]);
-    const Eigen::Vector3d r = fr.origin + fr.rotation * Eigen::Vector3d(e[0], e[1], u[0]);
+    const Eigen::Vector3d rho(u[0], u[1], u[2]);
+    const Eigen::Matrix3d a = tr * body::orientation(u[3], u[4], e[5]);
+    const Eigen::Vector3d r = fr.origin + tr * rho;
     double yaw, roll, spin;
     angles_of(a, yaw, roll, spin);
     const double pos[6] = {r.x(), r.y(), r.z(), yaw, roll, spin};
     for (std::size_t i = 0; i < 6; ++i) y[i] = pos[i];
-    for (int k = 0; k < nm; ++k) y[static_cast<std::size_t>(6 + k)] = u[2 + k];
+    for (int k = 0; k < nm; ++k) {
+      y[ix(6 + k)] = u[6 + k];
+      y[ix(12 + nm + k)] = 0.0;
+    }
+    const Eigen::Vector3d v = fr.velocity + omega_t.cross(tr * rho);
+    const Eigen::Vector3d om = a.transpose() * omega_t + Eigen::Vector3d(0, u[5], 0);
+    for (int i = 0; i < 3; ++i) {
+      y[ix(6 + nm + i)] = v(i);
+      y[ix(9 + nm + i)] = om(i);
+    }
+    for (int sd = 0; sd < nr / 3; ++sd) {
+      const auto us = static_cast<std::size_t>(sd);
+      const double* q = u + 6 + nm + 3 * sd;
+      const double pr[6] = {q[0], q[1], q[2], ground[us].vy[0], ground[us].vz[0], 0.0};
+      for (int i = 0; i < 6; ++i) y[ix(base + 6 * sd + i)] = pr[i];
+    }
   };
   auto residual = [&](const double* u, double* f) {
     place(u);
     current->rhs(0.0, y.data(), ydot.data());
+    const Eigen::Vector3d rho(u[0], u[1], u[2]);
+    const Eigen::Vector3d a_steady = fr.acceleration + omega_t.cross(omega_t.cross(tr * rho));
     const Eigen::Vector3d acc =
-        fr.rotation.transpose() * Eigen::Vector3d(ydot[static_cast<std::size_t>(6 + nm)],
-                                                  ydot[static_cast<std::size_t>(7 + nm)],
-                                                  ydot[static_cast<std::size_t>(8 + nm)]);
-    f[0] = mass * acc.z();
-    f[1] = roll_inertia * ydot[static_cast<std::size_t>(9 + nm)];
-    for (int k = 0; k < nm; ++k) f[2 + k] = ydot[static_cast<std::size_t>(12 + nm + k)];
+        tr.transpose() *
+        (Eigen::Vector3d(ydot[ix(6 + nm)], ydot[ix(7 + nm)], ydot[ix(8 + nm)]) - a_steady);
+    const Eigen::Matrix3d a = tr * body::orientation(u[3], u[4], e[5]);
+    const Eigen::Vector3d uf = a.transpose() * omega_t;
+    const Eigen::Vector3d wdot_steady = -u[5] * Eigen::Vector3d(0, 1, 0).cross(uf);
+    f[0] = mass * acc.x();
+    f[1] = mass * acc.y();
+    f[2] = mass * acc.z();
+    f[3] = jz * (ydot[ix(11 + nm)] - wdot_steady.z());
+    f[4] = jx * (ydot[ix(9 + nm)] - wdot_steady.x());
+    f[5] = jy * (ydot[ix(10 + nm)] - wdot_steady.y());
+    for (int k = 0; k < nm; ++k) f[6 + k] = ydot[ix(12 + nm + k)];
+    const auto& p = model.rail_params;
+    for (int sd = 0; sd < nr / 3; ++sd) {
+      const double* d = ydot.data() + base + 6 * sd;
+      f[6 + nm + 3 * sd] = p.mass_lateral * d[3];
+      f[7 + nm + 3 * sd] = p.mass_vertical * d[4];
+      f[8 + nm + 3 * sd] = p.roll_inertia * d[5];
+    }
   };
   const double load = 2 * rc.box_load + mass * kGravity;
-  std::vector<double> u(static_cast<std::size_t>(2 + nm), 0.0), us(u.size()),
-      fs(u.size(), 1 / load);
-  u[0] = e[2];
-  u[1] = e[4];
-  us[0] = us[1] = 1e6;  // micrometres, microradians
+  const std::size_t nu = static_cast<std::size_t>(6 + nm + nr);
+  std::vector<double> u(nu, 0.0), us(nu), fs(nu, 1 / load);
+  u[0] = e[0];
+  u[1] = e[1];
+  u[2] = e[2];
+  u[3] = e[3];
+  u[4] = e[4];
+  u[5] = e[10];
+  // Micrometres and microradians; the spin rate in mrad/s (1 mrad/s is a creepage of ~2e-5 at
+  // 80 km/h).
+  for (std::size_t i = 0; i < 5; ++i) us[i] = 1e6;
+  us[5] = 1e3;
   // A modal coordinate in units of the static deflection a load-sized modal force gives.
-  for (int k = 0; k < nm; ++k) us[static_cast<std::size_t>(2 + k)] = model.body.stiffness(k) / load;
+  for (int k = 0; k < nm; ++k) us[ix(6 + k)] = model.body.stiffness(k) / load;
+  if (nr > 0) {
+    // First guess: each rail sunk by half the axle load plus its weight over k_z, the wheelset
+    // with it.
+    const auto& p = model.rail_params;
+    const double sink = (0.5 * load + p.mass_vertical * p.gravity) / p.k_vertical;
+    for (int sd = 0; sd < 2; ++sd) {
+      const auto g = static_cast<std::size_t>(sd);
+      u[ix(6 + nm + 3 * sd)] = ground[g].y[0];
+      u[ix(7 + nm + 3 * sd)] = ground[g].z[0] - sink;
+      for (int i = 0; i < 3; ++i) us[ix(6 + nm + 3 * sd + i)] = 1e6;
+    }
+    u[2] -= sink;
+  }
   integrate::NonlinearOptions o;
   o.ftol = 1e-9;
   o.max_newton_step = 100;
-  o.what = "flexible wheelset static equilibrium";
+  o.what = "rig steady rolling state";
   // The axle bends under the box loads (its centre bows up relative to the journals by about
-  // half a millimetre on the shipped wheelset), so the frame is raised or lowered until the
-  // vertical springs carry nothing at equilibrium and the boxes carry exactly the box load; the
-  // springs are soft against the contact, so a few passes converge.
+  // half a millimetre on the shipped wheelset), and the inertial rails sink: the frame is raised
+  // or lowered until the vertical springs carry nothing at equilibrium and the boxes carry
+  // exactly the box load; the springs are soft against the contact, so a few passes converge.
+  Eigen::Vector3d off, rate;
+  frame_offset_at(rc, rc.start, off, rate);
+  if (nr > 0) st.frame_height = u[2] - off.z();
   for (int pass = 0; pass < 4; ++pass) {
     RigDynamics<1> dyn(model, rc, st.frame_height);
     current = &dyn;
     integrate::solve_nonlinear(residual, u, us, fs, o);
     double bearing_z = 0;
     if (nm > 0) {
-      Eigen::Map<const Eigen::VectorXd> w(u.data() + 2, nm);
+      Eigen::Map<const Eigen::VectorXd> w(u.data() + 6, nm);
       const Eigen::VectorXd ib = model.reduced->interface_shapes * w;
       bearing_z = 0.5 * (ib(2) + ib(8));
     }
-    Eigen::Vector3d off, rate;
-    frame_offset_at(rc, rc.start, off, rate);
-    st.frame_height = u[0] + bearing_z - off.z();
+    st.frame_height = u[2] + bearing_z - off.z();
   }
   place(u.data());
-  for (std::size_t i = 0; i < 6 + static_cast<std::size_t>(nm); ++i) st.state[i] = y[i];
+  st.state = y;
 }
 
 }  // namespace
@@ -352,9 +438,9 @@ RigStart rig_start(const RigModel& model, const RigCase& rc) {
     st.state[static_cast<std::size_t>(6 + nm + i)] = v(i);
     st.state[static_cast<std::size_t>(9 + nm + i)] = e[static_cast<std::size_t>(9 + i)];
   }
-  // The KINSOL equilibrium above is the rigid wheelset's on the design rails; a flexible wheelset,
-  // or irregular rails under the start, need the rig's own equilibrium.
-  if (nm > 0 || rc.irregularities) rig_equilibrium(model, rc, fr, e, st);
+  // The KINSOL equilibrium above is the rigid wheelset's on straight design rails, centred and
+  // spinning at V / r0: the first guess of the rig's own steady rolling state.
+  rig_equilibrium(model, rc, fr, e, st);
   return st;
 }
 
@@ -432,7 +518,58 @@ void RigDynamics<W>::rhs(double t, const double* y, double* ydot) {
       kin.rail_vz[1][l] = vx * (dv[0][l] - 0.5 * dv[2][l]);
     }
   }
+  // Inertial rail: the massless rails above are where the rail masses' springs and dampers hold
+  // them (kernels/track/rail_kernels.hpp); the contact sees the rail masses themselves.
+  std::array<kernels::track::RailKinematics<W>, 2> ground;
+  std::array<kernels::track::InertialRailState<W>, 2> rail;
+  const int base = model_.rail_offset();
+  if (model_.inertial_rail) {
+    for (int sd = 0; sd < 2; ++sd) {
+      const auto us = static_cast<std::size_t>(sd);
+      ground[us] = {kin.rail_dy[us], kin.rail_dz[us], kin.rail_vy[us], kin.rail_vz[us]};
+      const double* q = y + (base + 6 * sd) * W;
+      for (int l = 0; l < W; ++l) {
+        rail[us].y[l] = q[l];
+        rail[us].z[l] = q[W + l];
+        rail[us].roll[l] = q[2 * W + l];
+        rail[us].vy[l] = q[3 * W + l];
+        rail[us].vz[l] = q[4 * W + l];
+        rail[us].vroll[l] = q[5 * W + l];
+      }
+      kin.rail_dy[us] = rail[us].y;
+      kin.rail_dz[us] = rail[us].z;
+      kin.rail_roll[us] = rail[us].roll;
+      kin.rail_vy[us] = rail[us].vy;
+      kin.rail_vz[us] = rail[us].vz;
+      kin.rail_vroll[us] = rail[us].vroll;
+    }
+  }
   contact_.evaluate<W>(kin, model_.flex.get(), &fs, forces_, loads_);
+  if (model_.inertial_rail) {
+    // Each rail mass takes minus the wheel's contact force and its moment about the rail's
+    // profile origin, in the rails' frame.
+    for (int sd = 0; sd < 2; ++sd) {
+      const auto us = static_cast<std::size_t>(sd);
+      kernels::track::RailLoad<W> load;
+      for (int l = 0; l < W; ++l) {
+        load.fy[l] = -forces_.y[us][l];
+        load.fz[l] = -forces_.q[us][l];
+        load.mx[l] = forces_.rail_moment[us][l];
+      }
+      kernels::track::InertialRailRates<W> acc;
+      kernels::track::inertial_rail_accelerations<W>(model_.rail_params, rail[us], ground[us], load,
+                                                     acc);
+      double* d = ydot + (base + 6 * sd) * W;
+      for (int l = 0; l < W; ++l) {
+        d[l] = rail[us].vy[l];
+        d[W + l] = rail[us].vz[l];
+        d[2 * W + l] = rail[us].vroll[l];
+        d[3 * W + l] = acc.ay[l];
+        d[4 * W + l] = acc.az[l];
+        d[5 * W + l] = acc.aroll[l];
+      }
+    }
+  }
 
   // Primary suspension: per axle box, a spring and damper per frame axis between the frame's
   // attachment point (0, y_bearing, frame height) and the bearing centre (the Craig–Bampton
@@ -653,6 +790,20 @@ RigResult run_rig(const RigModel& model, const RigCase& rc, int modal_every) {
   };
   for (const auto& c : ws)
     res.signals.push_back({fmt::format("wheelset:{}", c.name), c.unit, c.what, {}});
+  // Inertial rail: each rail mass's displacement from the rail's nominal position (rails' frame).
+  const std::size_t first_rail = res.signals.size();
+  const ContactSignal rs[] = {
+      {"dy", "m", "lateral displacement of the rail profile origin, + to the left"},
+      {"dz", "m", "vertical displacement of the rail profile origin, + up"},
+      {"roll", "rad", "roll of the rail about the track's X axis through its profile origin"},
+  };
+  if (model.inertial_rail)
+    for (int s = 0; s < 2; ++s)
+      for (const auto& c : rs)
+        res.signals.push_back({fmt::format("{}_rail:{}", sides[s], c.name),
+                               c.unit,
+                               fmt::format("{} rail (inertial): {}", sides[s], c.what),
+                               {}});
   const std::size_t first_sensor = res.signals.size();
   std::unique_ptr<body::VariableEvaluator> eval;
   const auto sensors = rig_sensors(model);
@@ -704,6 +855,10 @@ RigResult run_rig(const RigModel& model, const RigCase& rc, int modal_every) {
                              y[static_cast<std::size_t>(10 + nm)]};
     for (int i = 0; i < 5; ++i)
       res.signals[static_cast<std::size_t>(2 * kContactSignals + i)].values.push_back(wvals[i]);
+    if (model.inertial_rail)
+      for (std::size_t i = 0; i < 6; ++i)
+        res.signals[first_rail + i].values.push_back(
+            y[static_cast<std::size_t>(model.rail_offset()) + 6 * (i / 3) + i % 3]);
     if (eval) {
       double spin_now = y[5];
       if (model.approach == Approach::Lagrange) {

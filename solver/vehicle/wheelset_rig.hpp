@@ -48,8 +48,14 @@ struct RigModel {
   std::optional<fem::EulerMaps> euler;             // Euler approach only
   std::array<Eigen::Vector3d, 2> bearing;          // bearing centres, body frame
   double nominal_radius = 0;
+  // Inertial rail (track.rail_model: inertial): per rail (left, right) the rail mass's
+  // (y, z, roll, ẏ, ż, roll rate) after the wheelset's states, at rail_offset() + 6 side + i.
+  bool inertial_rail = false;
+  kernels::track::InertialRailParameters rail_params{};
   int nm() const { return body.nm(); }
-  int state_size() const { return body.state_size(); }
+  int rail_offset() const { return body.state_size(); }
+  int state_size() const { return body.state_size() + (inertial_rail ? kRailStates : 0); }
+  static constexpr int kRailStates = 12;
 };
 
 // Builds (or loads from the cache) the reduced model and everything derived from it.
@@ -78,8 +84,12 @@ struct RigCaseOverrides {
 };
 RigCase make_rig_case(const RigModel& model, const RigCaseOverrides& overrides = {});
 
-// Static equilibrium on the design line at the start (KINSOL, rigid wheelset, centred) and the
-// state it gives at t = 0 (modal coordinates zero), in the ground frame.
+// The start at t = 0 (ground frame): the steady rolling state where it exists, by KINSOL on the
+// rig's own right-hand side (docs/rig.md "Equilibrium"): the wheelset moving rigidly with the
+// track-following frame (straight track or the circular arc) and spinning about its axle, with
+// its longitudinal, lateral and vertical position, yaw, roll, spin rate, modal coordinates and
+// the inertial rails' positions such that every acceleration relative to that steady motion
+// vanishes. `equilibrium` is the first guess: the rigid wheelset centred on design rails.
 struct RigStart {
   WheelsetEquilibrium equilibrium;
   std::vector<double> state;  // state_size()

@@ -111,8 +111,8 @@ TEST(WheelsetRig, BadInputMessages) {
                   "b.yaml",
                   "wheelset:\n  file: wheelsets/passenger-920-s1002.yaml\n  approach: lagrang\n")),
               ::testing::HasSubstr("unknown approach 'lagrang'"));
-  EXPECT_THAT(error_of(write("c.yaml", std::string(kHead) + "track:\n  rail_model: inertial\n")),
-              ::testing::HasSubstr("massless rail only"));
+  EXPECT_THAT(error_of(write("c.yaml", std::string(kHead) + "track:\n  rail_model: elastic\n")),
+              ::testing::HasSubstr("expected massless or inertial"));
   EXPECT_THAT(error_of(write("d.yaml", std::string(kHead) + "run:\n  speed: -3\n")),
               ::testing::HasSubstr("must be positive"));
   EXPECT_THAT(error_of(write("e.yaml", "wheelset:\n  file: no-such-wheelset.yaml\n")),
