@@ -288,6 +288,9 @@ void rig_equilibrium(const RigModel& model, const RigCase& rc, const track::Trac
   }
   RigDynamics<1>* current = nullptr;
   const auto ix = [](int i) { return static_cast<std::size_t>(i); };
+  const bool hold_lateral = rc.irregularities != nullptr;
+  const double load = 2 * rc.box_load + mass * kGravity;
+  std::vector<double> us;  // KINSOL's scaling of the unknowns, set below
   auto place = [&](const double* u) {
     const Eigen::Vector3d rho(u[0], u[1], u[2]);
     const Eigen::Matrix3d a = tr * body::orientation(u[3], u[4], e[5]);
@@ -328,6 +331,13 @@ void rig_equilibrium(const RigModel& model, const RigCase& rc, const track::Trac
     f[1] = mass * acc.y();
     f[2] = mass * acc.z();
     f[3] = jz * (ydot[ix(11 + nm)] - wdot_steady.z());
+    if (hold_lateral) {
+      // Irregular rails under the start move laterally at V times their slope: the creepages
+      // of that motion have no steady balance, so y and yaw stay at their first guess (this
+      // residual, in scaled units, is the distance from it).
+      f[1] = (u[1] - e[1]) * us[1] * load;
+      f[3] = (u[3] - e[3]) * us[3] * load;
+    }
     f[4] = jx * (ydot[ix(9 + nm)] - wdot_steady.x());
     f[5] = jy * (ydot[ix(10 + nm)] - wdot_steady.y());
     for (int k = 0; k < nm; ++k) f[6 + k] = ydot[ix(12 + nm + k)];
@@ -339,9 +349,9 @@ void rig_equilibrium(const RigModel& model, const RigCase& rc, const track::Trac
       f[8 + nm + 3 * sd] = p.roll_inertia * d[5];
     }
   };
-  const double load = 2 * rc.box_load + mass * kGravity;
   const std::size_t nu = static_cast<std::size_t>(6 + nm + nr);
-  std::vector<double> u(nu, 0.0), us(nu), fs(nu, 1 / load);
+  std::vector<double> u(nu, 0.0), fs(nu, 1 / load);
+  us.assign(nu, 0.0);
   u[0] = e[0];
   u[1] = e[1];
   u[2] = e[2];
@@ -363,7 +373,11 @@ void rig_equilibrium(const RigModel& model, const RigCase& rc, const track::Trac
       const auto g = static_cast<std::size_t>(sd);
       u[ix(6 + nm + 3 * sd)] = ground[g].y[0];
       u[ix(7 + nm + 3 * sd)] = ground[g].z[0] - sink;
-      for (int i = 0; i < 3; ++i) us[ix(6 + nm + 3 * sd + i)] = 1e6;
+      // 10 µm, µm and mrad: the rails' lateral deflection and roll start from zero and reach
+      // 0.1 mm and a few mrad (M_x of a 60 kN wheel load 10 mm off the rail's centre line).
+      us[ix(6 + nm + 3 * sd)] = 1e5;
+      us[ix(7 + nm + 3 * sd)] = 1e6;
+      us[ix(8 + nm + 3 * sd)] = 1e3;
     }
     u[2] -= sink;
   }

@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -42,18 +43,19 @@ const RigModel& vertical_rail_model() {
   return *m;
 }
 
-// The shipped rail with every spring 1e4 times stiffer and the dampers 1e2 times (the same
-// damping ratios): the rail mass follows its massless position within the compliance ratio.
+// The shipped rail with every spring 1e6 times stiffer and the dampers 1e3 times (the same
+// damping ratios): the rail mass follows its massless position within its compliance.
 const RigModel& stiff_rail_model() {
   static const auto m = [] {
     RigSpec s = rigid_spec(true);
     auto& p = s.track.inertial;
-    p.k_lateral *= 1e4;
-    p.k_vertical *= 1e4;
-    p.k_roll *= 1e4;
-    p.c_lateral *= 1e2;
-    p.c_vertical *= 1e2;
-    p.c_roll *= 1e2;
+    const double k = 1e6;
+    p.k_lateral *= k;
+    p.k_vertical *= k;
+    p.k_roll *= k;
+    p.c_lateral *= std::sqrt(k);
+    p.c_vertical *= std::sqrt(k);
+    p.c_roll *= std::sqrt(k);
     return build_rig_model(s);
   }();
   return *m;
@@ -92,12 +94,13 @@ TEST(RigInertialRail, StaticDeflectionIsLoadOverStiffness) {
   EXPECT_NEAR(si.frame_height - sl.frame_height, mean, 1e-9);
 }
 
-// (b) With every rail spring 1e4 times the shipped one the inertial rail reproduces the massless
-// rail on ERRI B176 high irregularities (0.2 s at 80 km/h). The rail's remaining compliance is in
-// series with Hertz (k_H ≈ 1.5e9 N/m against k_z ≈ 8.5e11 N/m: 2e-3) and its static sag is
-// 0.07 µm: Q, Y and the wheelset's height differ by that compliance ratio of their dynamic
-// variation (and the rail mass's own 14 kHz ringing, damped at 27 %). Bounds: 5e-3 of the
-// massless run's swing of Q and Y about its mean, and 0.2 µm of height.
+// (b) With every rail spring 1e6 times the shipped one (k_z 8.5e13 N/m, 146 kHz, ζ 0.27) the
+// inertial rail reproduces the massless rail on ERRI B176 high irregularities (0.2 s at
+// 80 km/h). What remains is the rail's compliance and damper impedance in series with Hertz: the
+// differences shrink with the stiffness (measured largest |ΔQ| 1.05e-2 of Q's swing at 1e4 times
+// the shipped rail, 5.8e-4 at 1e6; |ΔY| 5.2e-3 and 2.3e-4; height 2.9e-7 and 1.1e-8 m, of which
+// 7e-10 m is the static sag). Bounds: 1.5e-3 of the massless run's swing of Q and Y about their
+// mean, 3e-8 m of height.
 TEST(RigInertialRail, StiffRailReproducesMasslessRail) {
   const RigModel& ml = massless_model();
   const RigModel& mi = stiff_rail_model();
@@ -116,9 +119,9 @@ TEST(RigInertialRail, StiffRailReproducesMasslessRail) {
       swing = std::max(swing, std::abs(a[i] - mean));
       worst = std::max(worst, std::abs(a[i] - b[i]));
     }
-    const double bound = std::string(id) == "wheelset:dz" ? 2e-7 : 5e-3 * swing;
+    const double bound = std::string(id) == "wheelset:dz" ? 3e-8 : 1.5e-3 * swing;
     EXPECT_LT(worst, bound) << id << ": swing " << swing;
-    RecordProperty(std::string(id) + "_diff", std::to_string(worst));
+    std::printf("%s: largest difference %.3e, swing %.3e\n", id, worst, swing);
   }
   // The rail variables are recorded and follow the irregularity (within the 0.07 µm sag).
   ASSERT_NE(ri.find("left_rail:dz"), nullptr);
@@ -163,6 +166,57 @@ TEST(RigInertialRail, LanesEqualSingleCallsBitForBit) {
       EXPECT_EQ(d[static_cast<std::size_t>(i)], dw[static_cast<std::size_t>(i * W + l)])
           << "lane " << l << " value " << i;
   }
+}
+
+// (c) Action and reaction in roll: the rail takes minus the wheel's contact force, and its moment
+// about its own profile origin, so the wheelset's contact torque about its origin plus the rails'
+// moments equals the moment of the wheel forces' lever between the two origins,
+// T_w,x + Σ M_rail = Σ ((o_rail − o_w) × F)_x (the spin moments have no X part). On rolled and
+// moving rails (2 and −1 mrad, 0.1 rad/s: the rolled-rail branch of the contact). Round-off of
+// moments of ~5e4 N m; bound 1e-6 N m.
+TEST(RigInertialRail, RailMomentsBalanceTheWheelsetTorque) {
+  const RigModel& m = shipped_rail_model();
+  const RigCase rc = make_rig_case(m);
+  const RigStart st = rig_start(m, rc);
+  const auto& y = st.state;
+  ContactKinematics<1> kin;
+  kin.a[0] = body::orientation(y[3], y[4], y[5]);  // straight track: rails' frame = ground
+  kin.ry[0] = y[1];
+  kin.rz[0] = y[2];
+  kin.yaw[0] = y[3];
+  kin.roll[0] = y[4];
+  const Eigen::Vector3d om = kin.a[0] * Eigen::Vector3d(y[9], y[10], y[11]);
+  kin.vel.x[0] = y[6];
+  kin.vel.y[0] = y[7];
+  kin.vel.z[0] = y[8];
+  kin.omega.x[0] = om.x();
+  kin.omega.y[0] = om.y();
+  kin.omega.z[0] = om.z();
+  const double roll[2] = {2e-3, -1e-3};
+  for (int s = 0; s < 2; ++s) {
+    const auto b = static_cast<std::size_t>(m.rail_offset() + 6 * s);
+    kin.rail_dy[s][0] = y[b];
+    kin.rail_dz[s][0] = y[b + 1];
+    kin.rail_roll[s][0] = roll[s];
+    kin.rail_vroll[s][0] = 0.1;
+  }
+  body::BodyLoads<1> loads(0);
+  WheelRailForces<1> f;
+  m.contact->evaluate<1>(kin, nullptr, nullptr, f, loads);
+  const Eigen::Vector3d tw =
+      kin.a[0] * Eigen::Vector3d(loads.torque[0], loads.torque[1], loads.torque[2]);
+  double lever = 0, rails = 0;
+  for (int s = 0; s < 2; ++s) {
+    const double side = s == 0 ? 1.0 : -1.0;
+    const auto sd = static_cast<contact::Side>(s);
+    const double dy = side * m.wheelset_track->rail_origin(sd) + kin.rail_dy[s][0] - kin.ry[0];
+    const double dz = kin.rail_dz[s][0] - kin.rz[0];
+    lever += dy * f.q[s][0] - dz * f.y[s][0];
+    rails += f.rail_moment[s][0];
+    EXPECT_GT(f.q[s][0], 1e4);  // both wheels still in contact
+  }
+  EXPECT_GT(std::abs(rails), 50.0);  // the rails do take a moment
+  EXPECT_NEAR(tw.x() + rails, lever, 1e-6) << "wheelset torque " << tw.x() << " N m";
 }
 
 std::string write(const std::string& name, const std::string& text) {
@@ -229,11 +283,12 @@ TEST(RigSteadyStart, StraightTrackStartsAtRest) {
     dyn.rhs(0.0, st.state.data(), yd.data());
     for (int i = 6; i < 9; ++i) EXPECT_NEAR(yd[static_cast<std::size_t>(i)], 0.0, 1e-6) << i;
     for (int i = 9; i < 12; ++i) EXPECT_NEAR(yd[static_cast<std::size_t>(i)], 0.0, 1e-5) << i;
-    if (m->inertial_rail)
+    if (m->inertial_rail) {
       for (int s = 0; s < 2; ++s)
         for (int i = 3; i < 6; ++i)
           EXPECT_NEAR(yd[static_cast<std::size_t>(m->rail_offset() + 6 * s + i)], 0.0, 1e-4)
               << "rail " << s << " acceleration " << i;
+    }
     // The longitudinal creep forces vanish with the spin rate solved (the old start: 2 × 3.9 kN
     // on the flexible 30° wheelset, some 1 kN on the rigid one).
     double fx = 0;
@@ -331,6 +386,34 @@ TEST(RigSteadyStart, DISABLED_StartTransient) {
                     side, f, mean, peak, peak / axle);
       }
   }
+}
+
+}  // namespace
+}  // namespace flexrail::vehicle
+
+namespace flexrail::vehicle {
+namespace {
+
+// Not a test: the cost of the inertial rail (docs/PERFORMANCE.md), 0.5 s at 80 km/h on ERRI
+// B176 high, massless against the shipped inertial rail, rigid and flexible (30° test mesh).
+TEST(RigInertialRail, DISABLED_Cost) {
+  for (Approach ap : {Approach::Rigid, Approach::Lagrange})
+    for (bool inertial : {false, true}) {
+      RigSpec s = test::coarse_rig(ap);
+      s.run.duration = 0.5;
+      s.track.irregularity = "erri-b176-high";
+      if (inertial) {
+        s.track.rail_model = "inertial";
+        s.track.inertial = default_inertial_rail();
+      }
+      const auto m = build_rig_model(s);
+      const RigResult r = run_rig(*m, make_rig_case(*m));
+      double qmax = 0;
+      for (double q : r.find("left:Q")->values) qmax = std::max(qmax, q);
+      std::printf("%-8s %-8s wall %.2f s, steps %ld, rhs %ld, max left Q %.0f N\n",
+                  approach_name(ap).c_str(), inertial ? "inertial" : "massless", r.wall_seconds,
+                  static_cast<long>(r.stats.steps), static_cast<long>(r.stats.rhs_evals), qmax);
+    }
 }
 
 }  // namespace
