@@ -763,8 +763,15 @@ RigResult run_rig(const RigModel& model, const RigCase& rc, int modal_every) {
   const int n = model.state_size();
   RigStart st = rig_start(model, rc);
   RigDynamics<1> dyn(model, rc, st.frame_height);
+  // From the steady rolling start on smooth track nothing changes and the integrator's steps
+  // grow without bound; a step past the last output must stay on the track, whose margin beyond
+  // the run is 10 m (make_rig_case): steps of at most 5 m of travel.
+  integrate::OdeOptions ode_options = model.spec.ode;
+  const double step_cap = 5.0 / rc.speed;
+  if (!(ode_options.max_step > 0) || ode_options.max_step > step_cap)
+    ode_options.max_step = step_cap;
   integrate::OdeIntegrator ode(
-      n, [&](double t, const double* y, double* yd) { dyn.rhs(t, y, yd); }, model.spec.ode);
+      n, [&](double t, const double* y, double* yd) { dyn.rhs(t, y, yd); }, ode_options);
   std::vector<double> y = st.state, ydot(static_cast<std::size_t>(n));
   ode.reset(0.0, y.data());
 
