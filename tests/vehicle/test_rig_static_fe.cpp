@@ -327,21 +327,24 @@ TEST(RigStatic, StandstillDeformationAtTheSensorsMatchesTheFullFeSolve) {
 }
 
 // The rig's start state at 80 km/h (the straight-track experiment's speed): the loads add the
-// spin creep forces and the centrifugal load of the spin. The equilibrium solves height, roll
-// and modes but not the spin rate, and its frozen deformation (ẇ = 0) makes the contact point
-// slip by the contact's approach times Ω: a longitudinal creep force that the rig's rigid
-// accelerations (x, pitch) carry at t = 0; the FE solve's inertia relief carries the same.
+// spin creep forces and the centrifugal load of the spin. The start is the steady rolling state
+// (spin rate, longitudinal position and yaw solved too), so the longitudinal creep forces balance
+// and the rig's rigid accelerations vanish at t = 0.
 TEST(RigStatic, RollingStartDeformationAtTheSensorsMatchesTheFullFeSolve) {
   const StaticComparison c = compare_with_full_fe(80 / 3.6, 1000);
   EXPECT_LT(c.mean_axes, 1e-6);
-  // Balanced where the equilibrium balances (lateral, vertical, roll, yaw; bound as above).
-  for (const int i : {1, 2, 3, 5}) EXPECT_LT(std::abs(c.resultant(i)), 1e-4) << i;
-  // x and pitch: the same rigid accelerations in the FE solve as in the rig. They differ by
-  // what acts on the rigid body and the modes differently: the spin moments (rigid body only)
-  // and the contact stencil's 2.6e-5 share of each patch force on the next section, whose frame
-  // turns it by 30° (1.6 N along x on the nodes, about 2e-4 of the creep force). Bound 1%.
-  EXPECT_NEAR(c.acc_fe(0), c.acc_rig(0), 0.01 * std::abs(c.acc_rig(0)));
-  EXPECT_NEAR(c.acc_fe(4), c.acc_rig(4), 0.01 * std::abs(c.acc_rig(4)));
+  // Balanced in every direction (bound as above).
+  for (const int i : {0, 1, 2, 3, 4, 5}) EXPECT_LT(std::abs(c.resultant(i)), 1e-4) << i;
+  // x and pitch: the rig's rigid accelerations vanish (KINSOL's 1e-9 of the load: 1e-7 m/s²);
+  // the FE solve's differ from them by what acts on the rigid body and the modes differently:
+  // the spin moments (rigid body only) and the contact stencil's 2.6e-5 share of each patch
+  // force on the next section, whose frame turns it by 30° (1.6 N along x on the nodes:
+  // 1.3e-3 m/s² on the 1.2 t wheelset, measured 1.6e-3). Bounds 3e-3 m/s² and 1e-4 rad/s²
+  // (measured 1.8e-6).
+  EXPECT_LT(std::abs(c.acc_rig(0)), 1e-6);
+  EXPECT_LT(std::abs(c.acc_rig(4)), 1e-5);
+  EXPECT_NEAR(c.acc_fe(0), c.acc_rig(0), 3e-3);
+  EXPECT_NEAR(c.acc_fe(4), c.acc_rig(4), 1e-4);
   // KINSOL's residual relative to the modal loads is larger at speed (the creep forces make
   // the equations stiffer in the modes): bound 1e-4.
   EXPECT_LT(c.modal_residual, 1e-4);
