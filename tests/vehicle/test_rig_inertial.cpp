@@ -5,7 +5,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -358,15 +357,9 @@ namespace {
 TEST(RigSteadyStart, DISABLED_StartTransient) {
   for (Approach ap : {Approach::Rigid, Approach::Lagrange}) {
     RigSpec s = test::coarse_rig(ap);
-    s.run.duration = std::getenv("RIG_T") ? std::atof(std::getenv("RIG_T")) : 0.5;
+    s.run.duration = 0.5;
     const auto m = build_rig_model(s);
     const RigResult r = run_rig(*m, make_rig_case(*m));
-    if (std::getenv("RIG_TRACE"))
-      for (std::size_t i = 0; i < r.time.size(); i += 10)
-        std::printf("t %.3f dy %.3e yaw %.3e dz %.6e spin %.6f FXl %.2f Ql %.1f\n", r.time[i],
-                    r.find("wheelset:dy")->values[i], r.find("wheelset:yaw")->values[i],
-                    r.find("wheelset:dz")->values[i], r.find("wheelset:spin_rate")->values[i],
-                    r.find("left:FX")->values[i], r.find("left:Q")->values[i]);
     double axle = 0;
     for (const char* side : {"left", "right"}) {
       const auto& q = r.find(std::string(side) + ":Q")->values;
