@@ -6,6 +6,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -14,6 +15,13 @@
 #include "solver/fem/modal_analysis.hpp"
 #include "solver/fem/wheelset_mesh.hpp"
 #include "tests/fem_solve/ccx_reference.hpp"
+
+namespace {
+double cpu_seconds(const rusage& r) {
+  return static_cast<double>(r.ru_utime.tv_sec + r.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(r.ru_utime.tv_usec + r.ru_stime.tv_usec);
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace flexrail::fem;
@@ -34,8 +42,10 @@ int main(int argc, char** argv) {
   rusage self{};
   getrusage(RUSAGE_SELF, &self);
   const int modes = static_cast<int>(ours.table.size());
-  fmt::print("flexrail: {} modes (incl. 6 rigid) to {} Hz in {:.1f} s, peak {:.2f} GB\n", modes,
-             fmax, t_ours, self.ru_maxrss / 1048576.0);
+  const double cpu_ours = cpu_seconds(self);
+  fmt::print("flexrail: {} modes (incl. 6 rigid) to {} Hz in {:.1f} s wall, {:.1f} s CPU, peak {:.2f} GB\n",
+             modes, fmax, t_ours, cpu_ours, self.ru_maxrss / 1048576.0);
+  std::fflush(stdout);
   const auto dir = (std::filesystem::temp_directory_path() / "flexrail_bench_fem").string();
   const auto t1 = std::chrono::steady_clock::now();
   const auto ref = flexrail::fem::testing::ccx_frequencies(wm.mesh, g.material, modes, dir);
@@ -53,11 +63,15 @@ int main(int argc, char** argv) {
                ours.table[k].frequency_hz, ref[k], 100 * (ours.table[k].frequency_hz / ref[k] - 1),
                ours.table[k].classification);
   }
-  fmt::print("ccx:      {} modes in {:.1f} s, peak {:.2f} GB\n", modes, t_ccx,
-             child.ru_maxrss / 1048576.0);
+  const double cpu_ccx = cpu_seconds(child);
+  fmt::print("ccx:      {} modes in {:.1f} s wall, {:.1f} s CPU, peak {:.2f} GB\n", modes, t_ccx,
+             cpu_ccx, child.ru_maxrss / 1048576.0);
+  // On a shared machine the wall-time ratio moves with the other jobs' load; the CPU-time
+  // ratio (user + system, both programs may use threads) is the steadier one.
   fmt::print(
-      "ratio flexrail/ccx: time {:.2f}, peak memory {:.2f}; worst frequency difference "
-      "{:.3f}%\n",
-      t_ours / t_ccx, static_cast<double>(self.ru_maxrss) / child.ru_maxrss, 100 * worst);
+      "ratio flexrail/ccx: wall time {:.2f}, CPU time {:.2f}, peak memory {:.2f}; worst "
+      "frequency difference {:.3f}%\n",
+      t_ours / t_ccx, cpu_ours / cpu_ccx, static_cast<double>(self.ru_maxrss) / child.ru_maxrss,
+      100 * worst);
   return 0;
 }

@@ -37,6 +37,9 @@ wheel:
   web: {thickness: 0.030, offset: 0.0}
   rim: {inner_diameter: 0.790, width: 0.130, inner_face_y: 0.680}
 material: {youngs_modulus: 2.06e11, poisson_ratio: 0.3, density: 7850}
-# The reference discretization (2 degree step as in manual 28.4.1); tests and quick looks
-# override these from the command line (--step-deg 15 --size 0.03 --tread-size 0.01).
-mesh: {step_deg: 2, axle_size: 0.020, wheel_size: 0.015, tread_size: 0.005}
+# The reference discretization: 2 degree step as in manual 28.4.1, section sizes chosen by
+# convergence (docs/fem-mesh.md "Choice of the reference section"): every free-free mode below
+# 2.5 kHz within 1.8 % of a section 2.5x finer in the axle and 2x finer in wheel and tread
+# (wheel modes within 1 %), 106 457 nodes at 2 degrees. Tests and quick looks override these
+# from the command line (--step-deg 15 --size 0.03 --tread-size 0.01).
+mesh: {step_deg: 2, axle_size: 0.050, wheel_size: 0.020, tread_size: 0.010}

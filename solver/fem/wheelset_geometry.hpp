@@ -27,9 +27,9 @@ struct AxleSegment {
 // Element sizes of the section mesh and the angle step of the revolve.
 struct WheelsetMeshOptions {
   double step_deg = 2.0;      // Δα
-  double axle_size = 0.020;   // target edge length in the axle (m)
-  double wheel_size = 0.015;  // in hub and web (and the rim, radially)
-  double tread_size = 0.005;  // lateral edge length along the tread and flange
+  double axle_size = 0.050;   // target edge length in the axle (m)
+  double wheel_size = 0.020;  // in hub and web (and the rim, radially)
+  double tread_size = 0.010;  // lateral edge length along the tread and flange
 };
 
 struct WheelsetGeometry {

@@ -126,8 +126,13 @@ TEST(FlexibleBody, RigidBodyFollowsNewtonEuler) {
   cs << 0, -c.z(), c.y(), c.z(), 0, -c.x(), -c.y(), c.x(), 0;
   Eigen::Matrix<double, 6, 6> m6;
   m6 << model.inertia.mass * Eigen::Matrix3d::Identity(), -cs, cs, j;
+  // Named 3-vectors, not cross-product temporaries in a comma initializer: GCC 12 with
+  // -march=native reports a false -Warray-bounds on the AVX load of the 3-vector temporary.
+  const Eigen::Vector3d om_c = om.cross(c), jom = j * om;
+  const Eigen::Vector3d force = -om.cross(om_c), moment = -om.cross(jom);
   Eigen::Matrix<double, 6, 1> rhs6;
-  rhs6 << -om.cross(om.cross(c)), -om.cross(j * om);
+  rhs6.head<3>() = force;
+  rhs6.tail<3>() = moment;
   const Eigen::Matrix<double, 6, 1> expected = m6.ldlt().solve(rhs6);
   for (int i = 0; i < 3; ++i)
     EXPECT_NEAR(yd[6 + i], expected(i), 1e-9 * std::abs(expected(i)) + 1e-12);
