@@ -7,6 +7,7 @@
 
 #include "common/error.hpp"
 #include "solver/body/floating_frame_model.hpp"
+#include "solver/fem/skew.hpp"
 
 namespace flexrail::body {
 
@@ -89,13 +90,7 @@ void BodyLoads<W>::clear() {
   std::fill(modal.begin(), modal.end(), 0.0);
 }
 
-namespace {
-Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
-  Eigen::Matrix3d s;
-  s << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
-  return s;
-}
-}  // namespace
+using fem::skew;
 
 template <int W>
 FlexibleBodyDynamics<W>::FlexibleBodyDynamics(const FlexibleBodyModel& model)

@@ -7,18 +7,9 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "solver/fem/skew.hpp"
 
 namespace flexrail::fem {
-namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& d) {
-  Eigen::Matrix3d s;
-  s << 0, -d.z(), d.y(), d.z(), 0, -d.x(), -d.y(), d.x(), 0;
-  return s;
-}
-
-}  // namespace
-
 BearingInterface journal_interface(const Mesh& mesh, double centre_y, double width) {
   const double extent = mesh.nodes.cwiseAbs().maxCoeff();
   const double tol = 1e-6 * extent;

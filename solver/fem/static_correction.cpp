@@ -14,15 +14,10 @@
 #include "solver/fem/assembly.hpp"
 #include "solver/fem/craig_bampton.hpp"
 #include "solver/fem/element.hpp"
+#include "solver/fem/skew.hpp"
 
 namespace flexrail::fem {
 namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& d) {
-  Eigen::Matrix3d s;
-  s << 0, -d.z(), d.y(), d.z(), 0, -d.x(), -d.y(), d.x(), 0;
-  return s;
-}
 
 // Columns e_t, e_y, e_r of the cylindrical frame at mesh angle a, in SC1 (wheel_surface.hpp).
 Eigen::Matrix3d cylindrical_axes(double a) {

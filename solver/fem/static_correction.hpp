@@ -23,6 +23,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "solver/fem/eigen_solver.hpp"
@@ -77,7 +79,24 @@ class StaticCorrection {
 
   int pattern_count() const { return static_cast<int>(tread_.size()); }
   std::size_t bytes() const;
-  double seconds = 0;  // wall time of compute()
+  double seconds = 0;       // wall time of compute() (or of reading it from the cache)
+  bool from_cache = false;  // read by cached() instead of computed
+
+  // compute() through a cache of correction files (static_correction_cache.cpp):
+  // <cache_dir>/<cache_key>.fsc, keyed by the reduced model's hash (mesh, material, layout,
+  // options) and the pattern points, so a repeated rig build reads it in a fraction of a second
+  // instead of factorizing K_ii again. cache_dir "" disables it; a damaged or foreign file is
+  // recomputed and replaced.
+  static StaticCorrection cached(const ReducedModel& model,
+                                 const std::array<std::vector<std::int32_t>, 2>& tied,
+                                 const std::vector<int>& patterns, const std::string& cache_dir,
+                                 const Progress& progress = {});
+  static std::string cache_key(const ReducedModel& model, const std::vector<int>& patterns);
+  // The file itself: a checked text header (title, format, key, XXH3-128 checksum of the
+  // payload) and the arrays in this machine's byte order. load() returns nullopt for a missing
+  // file, another key or format, a bad checksum or a truncated payload.
+  void save(const std::string& path, const std::string& key) const;
+  static std::optional<StaticCorrection> load(const std::string& path, const std::string& key);
 
  private:
   int sections_ = 0;

@@ -205,8 +205,9 @@ std::shared_ptr<const fem::StaticCorrection> rig_stress_correction(
   if (!interfaces || fem::mesh_hash(wm.mesh) != model.reduced->mesh_hash)
     fail("{}: the reduced model's mesh is not this wheelset's; cannot find its journal ties",
          model.spec.file);
-  return std::make_shared<fem::StaticCorrection>(fem::StaticCorrection::compute(
-      *model.reduced, {(*interfaces)[0].nodes, (*interfaces)[1].nodes}, patterns, progress));
+  return std::make_shared<fem::StaticCorrection>(fem::StaticCorrection::cached(
+      *model.reduced, {(*interfaces)[0].nodes, (*interfaces)[1].nodes}, patterns,
+      fem::default_cache_dir(), progress));
 }
 
 RigCase make_rig_case(const RigModel& model, const RigCaseOverrides& o) {

@@ -24,14 +24,11 @@
 
 #include "solver/fem/assembly.hpp"
 #include "solver/fem/craig_bampton.hpp"
+#include "solver/fem/skew.hpp"
 
 namespace flexrail::vehicle::test {
 
-inline Eigen::Matrix3d skew(const Eigen::Vector3d& d) {
-  Eigen::Matrix3d s;
-  s << 0, -d.z(), d.y(), d.z(), 0, -d.x(), -d.y(), d.x(), 0;
-  return s;
-}
+using fem::skew;
 
 class FreeFeStatic {
  public:

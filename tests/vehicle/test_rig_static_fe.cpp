@@ -12,11 +12,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 #include "common/paths.hpp"
 #include "kernels/body/rolling_contact.hpp"
 #include "solver/fem/assembly.hpp"
 #include "solver/fem/modal_analysis.hpp"
+#include "solver/fem/static_correction.hpp"
 #include "solver/fem/stress_recovery.hpp"
 #include "solver/fem/wheelset_mesh.hpp"
 #include "solver/vehicle/wheelset_rig.hpp"
@@ -461,6 +464,75 @@ TEST(RigStatic, RollingStartWebStressesWithTheStaticCorrection) {
   EXPECT_NEAR(c.sz_corrected, c.sz_fe, kCorrectedBound * std::abs(c.sz_fe));
   EXPECT_LT(c.ring_stress_corrected, kCorrectedBound);
   EXPECT_LT(c.peqv_corrected, kCorrectedBound);
+}
+
+// The stress-correction cache returns what compute() gives, to the bit: a rig build that reads
+// it must paint and sense the same stresses as one that factorized K_ii itself. A file with one
+// flipped payload byte fails its checksum and is recomputed (never read as a correction), and a
+// file is only ever read under its own key (another pattern set is another key).
+TEST(StressCorrectionCache, ReadsBackBitEqualAndRecomputesADamagedFile) {
+  RigSpec spec = test::coarse_rig(Approach::Lagrange);
+  const auto model = build_rig_model(spec);  // no stress sensors: no correction built yet
+  ASSERT_EQ(model->stress_correction, nullptr);
+  const std::vector<std::int32_t> nodes = {7, 40, 123};
+  const std::string dir = std::string(FLEXRAIL_TEST_BINARY_DIR) + "/correction-cache-test";
+  std::filesystem::remove_all(dir);
+  const std::string saved = std::getenv("FLEXRAIL_CACHE_DIR");
+  setenv("FLEXRAIL_CACHE_DIR", dir.c_str(), 1);
+  const auto first = rig_stress_correction(*model, nodes);
+  const auto second = rig_stress_correction(*model, nodes);
+  ASSERT_NE(first, nullptr);
+  ASSERT_NE(second, nullptr);
+  EXPECT_FALSE(first->from_cache);
+  EXPECT_TRUE(second->from_cache);
+
+  // Loads on every profile node of both wheels at three sections, and every body force.
+  fem::QuasiStaticLoads loads;
+  const fem::RevolvedLayout& lay = model->reduced->layout;
+  for (int w = 0; w < 2; ++w)
+    for (int sec : {0, 1, lay.section_count - 1})
+      for (int q = 0; q < static_cast<int>(lay.profile_pattern[static_cast<std::size_t>(w)].size());
+           ++q)
+        loads.tread.push_back({w, sec, q, {100.0 + q, -2000.0 * w + sec, 5e4 + 10.0 * q}});
+  loads.specific_force = Eigen::Vector3d(0.3, -0.2, -9.81);
+  loads.angular_acceleration = Eigen::Vector3d(1.5, -40.0, 0.7);
+  loads.angular_velocity = Eigen::Vector3d(0.1, -48.3, 0.02);
+  auto stresses = [&](const fem::StaticCorrection& c) {
+    std::vector<double> out;
+    for (std::int32_t node : nodes) {
+      double sigma[6] = {0, 0, 0, 0, 0, 0};
+      c.add_at_node(node, loads, sigma);
+      out.insert(out.end(), sigma, sigma + 6);
+    }
+    return out;
+  };
+  const std::vector<double> reference = stresses(*first);
+  double largest = 0;
+  for (double x : reference) largest = std::max(largest, std::abs(x));
+  EXPECT_GT(largest, 1e3);  // the loads do stress the sensors (Pa): the comparison is not 0 = 0
+  EXPECT_EQ(stresses(*second), reference);
+
+  const std::vector<int> patterns = fem::StaticCorrection::patterns_of(*model->reduced, nodes);
+  const std::string key = fem::StaticCorrection::cache_key(*model->reduced, patterns);
+  const std::string path = dir + "/" + key + ".fsc";
+  ASSERT_TRUE(std::filesystem::exists(path));
+  EXPECT_FALSE(fem::StaticCorrection::load(path, key + "0").has_value());
+  EXPECT_NE(fem::StaticCorrection::cache_key(*model->reduced, {patterns.front()}), key);
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    const auto middle = static_cast<std::streamoff>(std::filesystem::file_size(path) / 2);
+    f.seekg(middle);
+    const char byte = static_cast<char>(f.get());
+    f.seekp(middle);
+    f.put(static_cast<char>(~byte));
+  }
+  EXPECT_FALSE(fem::StaticCorrection::load(path, key).has_value());
+  const auto third = rig_stress_correction(*model, nodes);
+  EXPECT_FALSE(third->from_cache);
+  EXPECT_EQ(stresses(*third), reference);
+  EXPECT_TRUE(fem::StaticCorrection::load(path, key).has_value());  // replaced by a good one
+  setenv("FLEXRAIL_CACHE_DIR", saved.c_str(), 1);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
