@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "analysis/csv_table.hpp"
+#include "common/csv_table.hpp"
 #include "analysis/sliding_mean.hpp"
 #include "common/error.hpp"
 
@@ -63,7 +63,7 @@ double sum_y_limit(double alpha, double q0) {
 }
 
 ForceRecord read_force_csv(const std::string& path) {
-  const auto table = NumericTable::read(path);
+  const auto table = read_csv_table(path);
   ForceRecord r;
   r.time = table.column("t");
   r.distance = table.column("s");

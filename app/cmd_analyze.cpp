@@ -6,7 +6,7 @@
 #include <fstream>
 #include <numbers>
 
-#include "analysis/csv_table.hpp"
+#include "common/csv_table.hpp"
 #include "analysis/plots.hpp"
 #include "analysis/rainflow_report.hpp"
 #include "analysis/safety.hpp"
@@ -34,7 +34,7 @@ struct RainflowArgs {
 };
 
 void run_rainflow(const RainflowArgs& a) {
-  const auto table = fa::NumericTable::read(a.csv);
+  const auto table = read_csv_table(a.csv);
   const auto& series = table.column(a.column);
   fa::RainflowReportOptions o;
   if (a.method == "astm")

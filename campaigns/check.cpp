@@ -7,6 +7,7 @@
 #include <set>
 
 #include "campaigns/aggregate.hpp"
+#include "campaigns/markup_escape.hpp"
 #include "campaigns/status.hpp"
 #include "campaigns/store.hpp"
 #include "common/error.hpp"
@@ -182,51 +183,24 @@ CheckResult check_limits(const std::string& db, const std::string& file) {
   }
 }
 
-namespace {
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-}  // namespace
-
 void write_junit(const CheckResult& r, const std::string& path) {
   std::ofstream out(path);
   if (!out) fail("--junit '{}': cannot open for writing", path);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out << "<testsuites tests=\"" << r.cases.size() << "\" failures=\"" << r.failures() << "\">\n";
-  out << "  <testsuite name=\"flexrail campaign check " << xml_escape(r.campaign) << "\" tests=\""
-      << r.cases.size() << "\" failures=\"" << r.failures() << "\" errors=\"0\">\n";
+  out << "  <testsuite name=\"flexrail campaign check " << markup_escape(r.campaign)
+      << "\" tests=\"" << r.cases.size() << "\" failures=\"" << r.failures()
+      << "\" errors=\"0\">\n";
   for (const auto& c : r.cases) {
-    out << "    <testcase classname=\"campaign." << xml_escape(r.campaign) << "\" name=\""
-        << xml_escape(c.name) << "\"";
+    out << "    <testcase classname=\"campaign." << markup_escape(r.campaign) << "\" name=\""
+        << markup_escape(c.name) << "\"";
     if (c.passed) {
       out << ">";
-      if (!c.message.empty()) out << "<system-out>" << xml_escape(c.message) << "</system-out>";
+      if (!c.message.empty()) out << "<system-out>" << markup_escape(c.message) << "</system-out>";
       out << "</testcase>\n";
     } else {
-      out << ">\n      <failure message=\"" << xml_escape(c.message) << "\">"
-          << xml_escape(c.message) << "</failure>\n    </testcase>\n";
+      out << ">\n      <failure message=\"" << markup_escape(c.message) << "\">"
+          << markup_escape(c.message) << "</failure>\n    </testcase>\n";
     }
   }
   out << "  </testsuite>\n</testsuites>\n";

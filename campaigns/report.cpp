@@ -6,6 +6,7 @@
 
 #include "analysis/statistics.hpp"
 #include "campaigns/aggregate.hpp"
+#include "campaigns/markup_escape.hpp"
 #include "campaigns/status.hpp"
 #include "campaigns/store.hpp"
 #include "common/error.hpp"
@@ -24,29 +25,6 @@ std::string csv_field(const std::string& s) {
 
 std::string number(double x) {
   return std::isfinite(x) ? fmt::format("{}", x) : std::string();
-}
-
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 std::ofstream open_out(const fs::path& p) {
@@ -146,14 +124,14 @@ void write_html(const CampaignStatus& status, const CampaignStatistics& stats,
                 const std::vector<std::string>& images, const fs::path& dir) {
   auto out = open_out(dir / "index.html");
   out << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>Campaign "
-      << html_escape(status.name) << "</title>\n<style>body{font-family:sans-serif;margin:2em}"
+      << markup_escape(status.name) << "</title>\n<style>body{font-family:sans-serif;margin:2em}"
       << "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;"
       << "text-align:right}img{max-width:48%;margin:4px}</style></head><body>\n";
-  out << "<h1>Campaign " << html_escape(status.name) << "</h1>\n<p>File "
-      << html_escape(status.file) << ", hash <code>" << status.hash << "</code>, model "
-      << html_escape(status.model_kind) << ".<br>Realizations: " << status.ok << " ok, "
+  out << "<h1>Campaign " << markup_escape(status.name) << "</h1>\n<p>File "
+      << markup_escape(status.file) << ", hash <code>" << status.hash << "</code>, model "
+      << markup_escape(status.model_kind) << ".<br>Realizations: " << status.ok << " ok, "
       << status.failed << " failed, " << status.remaining() << " not run, of " << status.in_scope
-      << " (scope " << html_escape(status.scope) << ").</p>\n";
+      << " (scope " << markup_escape(status.scope) << ").</p>\n";
   out << "<p>Tables: <a href=\"statistics.csv\">statistics.csv</a>, <a "
          "href=\"statistics.json\">statistics.json</a>, <a "
          "href=\"realizations.csv\">realizations.csv</a>, <a "
@@ -162,12 +140,12 @@ void write_html(const CampaignStatus& status, const CampaignStatistics& stats,
   if (!status.failure_reasons.empty()) {
     out << "<h2>Failures</h2><table><tr><th>count</th><th>reason</th></tr>\n";
     for (const auto& [why, n] : status.failure_reasons)
-      out << "<tr><td>" << n << "</td><td style=\"text-align:left\">" << html_escape(why)
+      out << "<tr><td>" << n << "</td><td style=\"text-align:left\">" << markup_escape(why)
           << "</td></tr>\n";
     out << "</table>\n";
   }
   out << "<h2>Statistics</h2><table><tr><th>point</th>";
-  for (const auto& n : stats.sweep_names) out << "<th>" << html_escape(n) << "</th>";
+  for (const auto& n : stats.sweep_names) out << "<th>" << markup_escape(n) << "</th>";
   out << "<th>metric</th><th>ok</th><th>failed</th>";
   for (const char* c : kStatColumns) out << "<th>" << c << "</th>";
   out << "</tr>\n";
@@ -175,8 +153,8 @@ void write_html(const CampaignStatus& status, const CampaignStatistics& stats,
     for (const auto& m : stats.metric_names) {
       out << "<tr><td>" << (p.point < 0 ? std::string("all") : std::to_string(p.point)) << "</td>";
       for (std::size_t i = 0; i < stats.sweep_names.size(); ++i)
-        out << "<td>" << (p.point < 0 ? "" : html_escape(to_text(p.sweep[i].value))) << "</td>";
-      out << "<td style=\"text-align:left\">" << html_escape(m) << "</td><td>" << p.ok
+        out << "<td>" << (p.point < 0 ? "" : markup_escape(to_text(p.sweep[i].value))) << "</td>";
+      out << "<td style=\"text-align:left\">" << markup_escape(m) << "</td><td>" << p.ok
           << "</td><td>" << p.failed << "</td>";
       const auto it = p.metrics.summaries().find(m);
       for (const char* c : kStatColumns)
@@ -191,8 +169,8 @@ void write_html(const CampaignStatus& status, const CampaignStatistics& stats,
   rows(stats.overall);
   out << "</table>\n<h2>Plots</h2>\n";
   for (const auto& img : images)
-    out << "<a href=\"" << html_escape(img) << "\"><img src=\"" << html_escape(img) << "\" alt=\""
-        << html_escape(img) << "\"></a>\n";
+    out << "<a href=\"" << markup_escape(img) << "\"><img src=\"" << markup_escape(img)
+        << "\" alt=\"" << markup_escape(img) << "\"></a>\n";
   out << "</body></html>\n";
 }
 }  // namespace

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "common/error.hpp"
-#include "solver/track/csv_table.hpp"
+#include "common/csv_table.hpp"
 
 namespace flexrail::track {
 

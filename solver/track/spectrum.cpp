@@ -5,7 +5,7 @@
 #include <map>
 
 #include "common/error.hpp"
-#include "solver/track/csv_table.hpp"
+#include "common/csv_table.hpp"
 #include "solver/track/gauss_legendre.hpp"
 
 namespace flexrail::track {

@@ -66,7 +66,7 @@ TEST(AnalyzeCli, RainflowErrors) {
   const auto bad = test_file("bad.csv", "x\n1\ninf\n");
   r = run_flexrail("analyze rainflow " + bad + " --column x");
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.output, "flexrail: error: " + bad + ":3: column 'x': value 'inf' is not finite\n");
+  EXPECT_EQ(r.output, "flexrail: error: " + bad + ": line 3: column 'x': value 'inf' is not finite\n");
 }
 
 TEST(AnalyzeCli, SafetyOfSteadyForces) {

@@ -122,13 +122,13 @@ TEST(Safety, BadInput) {
     fa::read_force_csv(bad);
     FAIL();
   } catch (const flexrail::Error& e) {
-    EXPECT_EQ(std::string(e.what()), bad + ":3: column 'Q1L': value 'nan' is not finite");
+    EXPECT_EQ(std::string(e.what()), bad + ": line 3: column 'Q1L': value 'nan' is not finite");
   }
   const auto missing = write_file("forces_missing.csv", "t,s,Y1L,Q1L,Y1R\n0,0,1,2,3\n");
   try {
     fa::read_force_csv(missing);
     FAIL();
   } catch (const flexrail::Error& e) {
-    EXPECT_EQ(std::string(e.what()), missing + ": no column 'Q1R' (columns: t, s, Y1L, Q1L, Y1R)");
+    EXPECT_EQ(std::string(e.what()), missing + ": missing column 'Q1R' (columns are: t, s, Y1L, Q1L, Y1R)");
   }
 }

@@ -1,13 +1,14 @@
-#include "solver/track/csv_table.hpp"
+#include "common/csv_table.hpp"
 
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 
 #include "common/error.hpp"
 
-namespace flexrail::track {
+namespace flexrail {
 namespace {
 
 std::string trim(const std::string& s) {
@@ -45,7 +46,7 @@ const std::vector<double>& CsvTable::column(const std::string& name) const {
 
 CsvTable read_csv_table(const std::string& path) {
   std::ifstream in(path);
-  if (!in) fail("{}: cannot open file", path);
+  if (!in) fail("{}: cannot open the file", path);
   CsvTable t;
   t.path = path;
   std::string raw;
@@ -65,8 +66,13 @@ CsvTable read_csv_table(const std::string& path) {
     }
     const auto fields = split(line);
     if (t.names.empty()) {
-      for (const auto& f : fields)
-        if (f.empty()) fail("{}: line {}: empty column name in header '{}'", path, line_no, line);
+      for (std::size_t j = 0; j < fields.size(); ++j) {
+        if (fields[j].empty())
+          fail("{}: line {}: header column {} has no name ('{}')", path, line_no, j + 1, line);
+        for (std::size_t k = 0; k < j; ++k)
+          if (fields[k] == fields[j])
+            fail("{}: line {}: column '{}' appears twice in the header", path, line_no, fields[j]);
+      }
       t.names = fields;
       t.columns.resize(fields.size());
       continue;
@@ -80,6 +86,8 @@ CsvTable read_csv_table(const std::string& path) {
       const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
       if (ec != std::errc() || ptr != f.data() + f.size() || f.empty())
         fail("{}: line {}: column '{}': '{}' is not a number", path, line_no, t.names[j], f);
+      if (!std::isfinite(v))
+        fail("{}: line {}: column '{}': value '{}' is not finite", path, line_no, t.names[j], f);
       t.columns[j].push_back(v);
     }
     t.lines.push_back(line_no);
@@ -88,4 +96,4 @@ CsvTable read_csv_table(const std::string& path) {
   return t;
 }
 
-}  // namespace flexrail::track
+}  // namespace flexrail
