@@ -7,20 +7,14 @@
 #include "common/error.hpp"
 #include "common/paths.hpp"
 #include "solver/track/geometry.hpp"
+#include "tests/common/error_message.hpp"
 
 using namespace flexrail::track;
 using ::testing::HasSubstr;
 
 namespace {
 
-std::string message_of(auto&& f) {
-  try {
-    f();
-  } catch (const flexrail::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using flexrail::test::message_of;
 
 TrackSpec one_curve(double radius, int hand, double length) {
   TrackSpec t;

@@ -6,20 +6,14 @@
 #include "common/error.hpp"
 #include "solver/track/irregularity_profile.hpp"
 #include "solver/track/synthesis.hpp"
+#include "tests/common/error_message.hpp"
 
 using namespace flexrail::track;
 using ::testing::HasSubstr;
 
 namespace {
 
-std::string message_of(auto&& f) {
-  try {
-    f();
-  } catch (const flexrail::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using flexrail::test::message_of;
 
 std::string path_of(const std::string& name) {
   return std::string(FLEXRAIL_TEST_BINARY_DIR) + "/" + name;

@@ -9,6 +9,7 @@
 #include "kernels/track/rail_kernels.hpp"
 #include "solver/track/irregularity_profile.hpp"
 #include "solver/track/rail_model.hpp"
+#include "tests/common/error_message.hpp"
 
 using namespace flexrail::track;
 using namespace flexrail::kernels::track;
@@ -17,14 +18,7 @@ using ::testing::HasSubstr;
 
 namespace {
 
-std::string message_of(auto&& f) {
-  try {
-    f();
-  } catch (const flexrail::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using flexrail::test::message_of;
 
 // A profile with each component a different straight line in s: interpolation must be exact.
 IrregularityProfile linear_profile(bool uniform) {

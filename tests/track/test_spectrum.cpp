@@ -7,6 +7,7 @@
 
 #include "common/error.hpp"
 #include "solver/track/spectrum.hpp"
+#include "tests/common/error_message.hpp"
 
 using namespace flexrail::track;
 using ::testing::HasSubstr;
@@ -14,14 +15,7 @@ using ::testing::HasSubstr;
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-std::string message_of(auto&& f) {
-  try {
-    f();
-  } catch (const flexrail::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using flexrail::test::message_of;
 }  // namespace
 
 // σ² of ERRI vertical level in closed form: Ωc²/((Ω²+r²)(Ω²+c²)) = Ωc²/(c²−r²)·(1/(Ω²+r²) −

@@ -9,20 +9,14 @@
 #include "common/error.hpp"
 #include "solver/track/psd_estimate.hpp"
 #include "solver/track/synthesis.hpp"
+#include "tests/common/error_message.hpp"
 
 using namespace flexrail::track;
 using ::testing::HasSubstr;
 
 namespace {
 
-std::string message_of(auto&& f) {
-  try {
-    f();
-  } catch (const flexrail::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using flexrail::test::message_of;
 
 double correlation(const std::vector<double>& a, const std::vector<double>& b) {
   const double n = static_cast<double>(a.size());
