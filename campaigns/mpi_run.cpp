@@ -6,11 +6,6 @@
 
 #ifdef FLEXRAIL_HAVE_MPI
 #include <mpi.h>
-#include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
-#include <tbb/partitioner.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>
@@ -199,30 +194,11 @@ MpiRunResult run_campaign_mpi(const CampaignSpec& spec, const RealizationModel& 
   const Sampler sampler(spec);
   const std::string hist_dir = histories_dir_for(options);
   const std::string worker = worker_name(mpi.rank);
-  const int threads =
-      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   RowQueue queue;
   std::atomic<bool> workers_done{false};
   std::thread compute([&] {
-    tbb::enumerable_thread_specific<std::unique_ptr<ModelWorkspace> > workspaces(
-        [&] { return model.make_workspace(); });
-    tbb::task_arena arena(threads);
-    const int width = std::max(1, model.batch_width());
-    arena.execute([&] {
-      tbb::parallel_for(
-          tbb::blocked_range<std::size_t>(0, batch_count(mine.size(), width), 1),
-          [&](const tbb::blocked_range<std::size_t>& range) {
-            for (std::size_t b = range.begin(); b != range.end(); ++b) {
-              if (stop_requested()) return;
-              const std::size_t first = b * static_cast<std::size_t>(width);
-              const std::size_t n = std::min<std::size_t>(width, mine.size() - first);
-              for (auto& row : execute_batch(spec, sampler, model, workspaces.local().get(),
-                                             std::span(mine).subspan(first, n), hist_dir, worker))
-                queue.push(std::move(row));
-            }
-          },
-          tbb::simple_partitioner());
-    });
+    run_batches(spec, sampler, model, mine, hist_dir, worker, options.threads,
+                [&](RealizationRow&& row) { queue.push(std::move(row)); });
     workers_done = true;
   });
 

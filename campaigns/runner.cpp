@@ -145,6 +145,33 @@ std::unique_ptr<ResultStore> open_store(const CampaignSpec& spec, const RunOptio
   return ResultStore::create(options.db, spec, options.shard.scope());
 }
 
+void run_batches(const CampaignSpec& spec, const Sampler& sampler, const RealizationModel& model,
+                 std::span<const std::int64_t> todo, const std::string& histories_dir,
+                 const std::string& worker, int threads,
+                 const std::function<void(RealizationRow&&)>& sink) {
+  if (threads <= 0) threads = static_cast<int>(std::thread::hardware_concurrency());
+  tbb::enumerable_thread_specific<std::unique_ptr<ModelWorkspace>> workspaces(
+      [&] { return model.make_workspace(); });
+  tbb::task_arena arena(threads);
+  const auto width = static_cast<std::size_t>(std::max(1, model.batch_width()));
+  const std::size_t batches = (todo.size() + width - 1) / width;
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, batches, 1),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          for (std::size_t b = range.begin(); b != range.end(); ++b) {
+            if (stop_requested()) return;
+            const std::size_t first = b * width;
+            const std::size_t n = std::min(width, todo.size() - first);
+            for (auto& row : execute_batch(spec, sampler, model, workspaces.local().get(),
+                                           todo.subspan(first, n), histories_dir, worker))
+              sink(std::move(row));
+          }
+        },
+        tbb::simple_partitioner());
+  });
+}
+
 RunSummary run_campaign(const CampaignSpec& spec, const RealizationModel& model,
                         const RunOptions& options) {
   check_against_model(spec, model);
@@ -167,44 +194,23 @@ RunSummary run_campaign(const CampaignSpec& spec, const RealizationModel& model,
   }
   const std::int64_t failed_before = store->count("failed");
 
-  const int threads =
-      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   std::mutex commit_mutex;
   std::atomic<std::int64_t> ran{0};
   double commit_s = 0;  // guarded by commit_mutex
   {
     Progress progress(summary.in_scope, summary.done_before, failed_before, options.progress);
-    tbb::enumerable_thread_specific<std::unique_ptr<ModelWorkspace>> workspaces(
-        [&] { return model.make_workspace(); });
-    tbb::task_arena arena(threads);
-    const int width = std::max(1, model.batch_width());
-    arena.execute([&] {
-      // Grain 1 with the simple partitioner: batches are handed out one at a time, so a slow
-      // one never holds back a block of others.
-      tbb::parallel_for(
-          tbb::blocked_range<std::size_t>(0, batch_count(todo.size(), width), 1),
-          [&](const tbb::blocked_range<std::size_t>& range) {
-            for (std::size_t b = range.begin(); b != range.end(); ++b) {
-              if (stop_requested()) return;
-              const std::size_t first = b * static_cast<std::size_t>(width);
-              const std::size_t n = std::min<std::size_t>(width, todo.size() - first);
-              const auto rows = execute_batch(spec, sampler, model, workspaces.local().get(),
-                                              std::span(todo).subspan(first, n), hist_dir, worker);
-              for (const auto& row : rows) {
-                {
-                  std::lock_guard lock(commit_mutex);
-                  const auto t0 = std::chrono::steady_clock::now();
-                  store->insert(row);
-                  commit_s +=
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                }
-                ++ran;
-                progress.finished(row.ok);
-              }
-            }
-          },
-          tbb::simple_partitioner());
-    });
+    run_batches(
+        spec, sampler, model, todo, hist_dir, worker, options.threads, [&](RealizationRow&& row) {
+          {
+            std::lock_guard lock(commit_mutex);
+            const auto t0 = std::chrono::steady_clock::now();
+            store->insert(row);
+            commit_s +=
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          }
+          ++ran;
+          progress.finished(row.ok);
+        });
   }
   summary.ran = ran;
   summary.commit_s = commit_s;

@@ -4,6 +4,7 @@
 // outcome, a NaN metric, a sampled value outside the model's range) is stored with its reason
 // and the run goes on. Stops cleanly when stop_requested() is set (Ctrl-C).
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -46,11 +47,15 @@ std::vector<RealizationRow> execute_batch(const CampaignSpec& spec, const Sample
                                           const std::string& histories_dir,
                                           const std::string& worker);
 
-// Number of batches of `width` that cover `count` pending realizations.
-inline std::size_t batch_count(std::size_t count, int width) {
-  const auto w = static_cast<std::size_t>(width < 1 ? 1 : width);
-  return (count + w - 1) / w;
-}
+// Runs the realizations `todo` in batches of the model's width on `threads` TBB workers (0: one
+// per hardware thread), one model workspace per worker, and hands every row to `sink` as its
+// batch finishes (from the worker's thread: sink must be thread-safe). Batches are handed out
+// one at a time (grain 1, simple partitioner), so a slow one never holds back a block of
+// others; a stop request (interrupt.hpp) ends it after the batches already running.
+void run_batches(const CampaignSpec& spec, const Sampler& sampler, const RealizationModel& model,
+                 std::span<const std::int64_t> todo, const std::string& histories_dir,
+                 const std::string& worker, int threads,
+                 const std::function<void(RealizationRow&&)>& sink);
 
 // Opens or creates the database for `options` (new, or --resume of the same campaign and shard).
 std::unique_ptr<ResultStore> open_store(const CampaignSpec& spec, const RunOptions& options);

@@ -14,31 +14,16 @@
 #include "solver/fem/invariants.hpp"
 #include "solver/fem/modal_analysis.hpp"
 #include "tests/fem_solve/cb_static_solve.hpp"
+#include "tests/fem_solve/cylinder_on_bearings.hpp"
 #include "tests/fem_solve/fe_solve_helpers.hpp"
 #include "tests/fem_solve/test_meshes.hpp"
 
 namespace flexrail::fem {
 namespace {
 
-const Material kSteel{2.1e11, 0.3, 7850};
-
-struct Setup {
-  Mesh mesh = testing::cylinder_mesh(0.1, 2.0, 2, 16, 8);
-  AssembledSystem sys = assemble(mesh, kSteel);
-  std::array<BearingInterface, 2> bearings{journal_interface(mesh, 0.9, 0.2),
-                                           journal_interface(mesh, -0.9, 0.2)};
-};
-
-const Setup& setup() {
-  static const Setup s;
-  return s;
-}
-
-CraigBamptonResult reduce(int count) {
-  ModeRequest r;
-  r.count = count;
-  return craig_bampton(setup().mesh, setup().sys, setup().bearings, r);
-}
+using testing::kSteel;
+using testing::reduce;
+using testing::setup;
 
 // Loads: 10 kN up (+Z) at the bottom node (section 0) of the surface at y = ±0.75.
 Eigen::VectorXd wheel_loads(const Mesh& mesh, std::vector<int>& loaded) {

@@ -12,31 +12,16 @@
 #include "solver/fem/craig_bampton.hpp"
 #include "solver/fem/invariants.hpp"
 #include "solver/fem/modal_analysis.hpp"
+#include "tests/fem_solve/cylinder_on_bearings.hpp"
 #include "tests/fem_solve/fe_solve_helpers.hpp"
 #include "tests/fem_solve/test_meshes.hpp"
 
 namespace flexrail::fem {
 namespace {
 
-const Material kSteel{2.1e11, 0.3, 7850};
-
-struct Setup {
-  Mesh mesh = testing::cylinder_mesh(0.1, 2.0, 2, 16, 8);
-  AssembledSystem sys = assemble(mesh, kSteel);
-  std::array<BearingInterface, 2> bearings{journal_interface(mesh, 0.9, 0.2),
-                                           journal_interface(mesh, -0.9, 0.2)};
-};
-
-const Setup& setup() {
-  static const Setup s;
-  return s;
-}
-
-CraigBamptonResult reduce(int count) {
-  ModeRequest r;
-  r.count = count;
-  return craig_bampton(setup().mesh, setup().sys, setup().bearings, r);
-}
+using testing::kSteel;
+using testing::reduce;
+using testing::setup;
 
 TEST(CraigBampton, JournalInterfaceTakesTheSurfaceNodesOfTheBand) {
   const auto& b = setup().bearings[0];

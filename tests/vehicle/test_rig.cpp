@@ -10,6 +10,7 @@
 #include "solver/io/time_series_file.hpp"
 #include "solver/vehicle/wheelset_rig.hpp"
 #include "tests/vehicle/rig_fixture.hpp"
+#include "tests/vehicle/rig_lane_check.hpp"
 
 namespace flexrail::vehicle {
 namespace {
@@ -53,32 +54,13 @@ TEST(WheelsetRig, LanesEqualSingleCallsBitForBit) {
   o.irregularity = "erri-b176-high";
   const RigCase rc = make_rig_case(m, o);
   const RigStart st = rig_start(m, rc);
-  constexpr int W = kDefaultLanes;
-  const int n = m.state_size();
-  std::vector<double> yw(static_cast<std::size_t>(n * W)), dw(yw.size());
-  std::vector<std::vector<double>> y1(W);
-  for (int l = 0; l < W; ++l) {
-    y1[static_cast<std::size_t>(l)] = st.state;
-    auto& y = y1[static_cast<std::size_t>(l)];
-    y[1] += 1e-4 * l;  // lateral shift
-    y[3] += 2e-4 * l;  // yaw
-    y[2] -= 3e-6 * l;  // height
-    y[7] += 0.01 * l;  // lateral velocity
-    for (int i = 0; i < n; ++i)
-      yw[static_cast<std::size_t>(i * W + l)] = y[static_cast<std::size_t>(i)];
-  }
-  const double t = 0.37;
-  RigDynamics<W> lanes(m, rc, st.frame_height);
-  lanes.rhs(t, yw.data(), dw.data());
-  for (int l = 0; l < W; ++l) {
-    RigDynamics<1> one(m, rc, st.frame_height);
-    std::vector<double> d(static_cast<std::size_t>(n));
-    one.rhs(t, y1[static_cast<std::size_t>(l)].data(), d.data());
-    for (int i = 0; i < n; ++i)
-      EXPECT_EQ(d[static_cast<std::size_t>(i)], dw[static_cast<std::size_t>(i * W + l)])
-          << "lane " << l << " value " << i;
-    EXPECT_EQ(one.forces().q[0][0], lanes.forces().q[0][l]);
-  }
+  test::expect_lanes_equal_single_calls<kDefaultLanes>(m, rc, st, 0.37,
+                                                       [](int l, std::vector<double>& y) {
+                                                         y[1] += 1e-4 * l;  // lateral shift
+                                                         y[3] += 2e-4 * l;  // yaw
+                                                         y[2] -= 3e-6 * l;  // height
+                                                         y[7] += 0.01 * l;  // lateral velocity
+                                                       });
 }
 
 std::string write(const std::string& name, const std::string& text) {

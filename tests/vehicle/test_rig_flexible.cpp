@@ -12,6 +12,7 @@
 #include "solver/io/reduced_model_file.hpp"
 #include "solver/vehicle/wheelset_rig.hpp"
 #include "tests/vehicle/rig_fixture.hpp"
+#include "tests/vehicle/rig_lane_check.hpp"
 
 namespace flexrail::vehicle {
 namespace {
@@ -48,6 +49,35 @@ TEST(FlexibleRig, NoModesReproducesTheRigidWheelset) {
 const RigModel& flexible_model() {
   static const auto m = build_rig_model(test::coarse_rig(Approach::Lagrange));
   return *m;
+}
+
+// DESIGN.md principle 2 on the flexible wheelset (issue 6 "Lanes"): the Lagrange and the Euler
+// models' right-hand sides on W lanes with different rigid, modal and velocity states equal W
+// single-lane calls bit for bit, on a cant curve with irregularities (every term active).
+TEST(FlexibleRig, LanesEqualSingleCallsBitForBit) {
+  static const auto euler = build_rig_model(test::coarse_rig(Approach::Euler));
+  for (const RigModel* model : {&flexible_model(), euler.get()}) {
+    const RigModel& m = *model;
+    SCOPED_TRACE(m.approach == Approach::Lagrange ? "lagrange" : "euler");
+    RigCaseOverrides o;
+    o.radius = 600;
+    o.cant = 0.08;
+    o.irregularity = "erri-b176-high";
+    const RigCase rc = make_rig_case(m, o);
+    const RigStart st = rig_start(m, rc);
+    const auto nm = static_cast<std::size_t>(m.nm());
+    ASSERT_GE(nm, 3u);
+    const std::size_t v = 6 + nm;  // first velocity
+    test::expect_lanes_equal_single_calls<kDefaultLanes>(
+        m, rc, st, 0.37, [nm, v](int l, std::vector<double>& y) {
+          y[1] += 1e-4 * l;                // lateral shift
+          y[3] += 2e-4 * l;                // yaw
+          y[6] += 1e-6 * l;                // first mode
+          y[6 + nm - 1] -= 3e-7 * l;       // last mode
+          y[v + 1] += 0.01 * l;            // lateral velocity
+          y[v + 6 + 2] += 1e-3 * (l - 3);  // a modal velocity
+        });
+  }
 }
 
 // A free spinning, vibrating wheelset (no contact, no damping, gravity on) conserves its total

@@ -11,6 +11,7 @@
 #include "common/error.hpp"
 #include "solver/vehicle/wheelset_rig.hpp"
 #include "tests/vehicle/rig_fixture.hpp"
+#include "tests/vehicle/rig_lane_check.hpp"
 
 namespace flexrail::vehicle {
 namespace {
@@ -139,33 +140,16 @@ TEST(RigInertialRail, LanesEqualSingleCallsBitForBit) {
   o.irregularity = "erri-b176-high";
   const RigCase rc = make_rig_case(m, o);
   const RigStart st = rig_start(m, rc);
-  constexpr int W = kDefaultLanes;
-  const int n = m.state_size();
-  const int b = m.rail_offset();
-  std::vector<double> yw(static_cast<std::size_t>(n * W)), dw(yw.size());
-  std::vector<std::vector<double>> y1(W);
-  for (int l = 0; l < W; ++l) {
-    auto& y = y1[static_cast<std::size_t>(l)];
-    y = st.state;
-    y[1] += 1e-4 * l;
-    y[3] += 2e-4 * l;
-    y[static_cast<std::size_t>(b + 1)] -= 2e-6 * l;  // left rail height
-    y[static_cast<std::size_t>(b + 8)] += 3e-4 * l;  // right rail roll
-    y[static_cast<std::size_t>(b + 9)] += 0.01 * l;  // right rail lateral velocity
-    y[static_cast<std::size_t>(b + 5)] -= 0.02 * l;  // left rail roll rate
-    for (int i = 0; i < n; ++i)
-      yw[static_cast<std::size_t>(i * W + l)] = y[static_cast<std::size_t>(i)];
-  }
-  RigDynamics<W> lanes(m, rc, st.frame_height);
-  lanes.rhs(0.37, yw.data(), dw.data());
-  for (int l = 0; l < W; ++l) {
-    RigDynamics<1> one(m, rc, st.frame_height);
-    std::vector<double> d(static_cast<std::size_t>(n));
-    one.rhs(0.37, y1[static_cast<std::size_t>(l)].data(), d.data());
-    for (int i = 0; i < n; ++i)
-      EXPECT_EQ(d[static_cast<std::size_t>(i)], dw[static_cast<std::size_t>(i * W + l)])
-          << "lane " << l << " value " << i;
-  }
+  const auto b = static_cast<std::size_t>(m.rail_offset());
+  test::expect_lanes_equal_single_calls<kDefaultLanes>(
+      m, rc, st, 0.37, [b](int l, std::vector<double>& y) {
+        y[1] += 1e-4 * l;
+        y[3] += 2e-4 * l;
+        y[b + 1] -= 2e-6 * l;  // left rail height
+        y[b + 8] += 3e-4 * l;  // right rail roll
+        y[b + 9] += 0.01 * l;  // right rail v_y
+        y[b + 5] -= 0.02 * l;  // left rail roll rate
+      });
 }
 
 // (c) Action and reaction in roll: the rail takes minus the wheel's contact force, and its moment
