@@ -8,9 +8,13 @@
 // simulated second (the wall time includes waiting for a core). The reduced model is built
 // (or read from the cache) first and not timed. `nolane` evaluates the difference-quotient
 // Jacobians a column per right-hand side instead of kDefaultLanes columns per lane call (the
-// same Jacobian; for comparison).
+// same Jacobian; for comparison). With FLEXRAIL_BENCH_DUMP=PREFIX set, every output sample of
+// every signal (and the modal coordinates every 10th sample) is written to PREFIX-APPROACH.csv
+// with 17 significant digits, to compare two builds' histories.
 #include <fmt/format.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <sstream>
 #include <string>
@@ -57,7 +61,8 @@ int main(int argc, char** argv) {
       o.duration = seconds;
       const RigCase rc = make_rig_case(*model, o);
       const std::clock_t cpu0 = std::clock();
-      const RigResult r = run_rig(*model, rc);
+      const char* dump = std::getenv("FLEXRAIL_BENCH_DUMP");
+      const RigResult r = run_rig(*model, rc, dump ? 10 : 0);
       // Process CPU time as well: on a shared machine the wall time includes waiting for a core.
       const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
       const double rate = r.wall_seconds / seconds;
@@ -71,6 +76,18 @@ int main(int argc, char** argv) {
           r.stats.error_test_failures, r.stats.nonlinear_failures, r.wall_seconds, rate, vs,
           cpu / seconds);
       std::fflush(stdout);
+      if (dump) {
+        const std::string path = fmt::format("{}-{}.csv", dump, approach_name(a));
+        std::FILE* f = std::fopen(path.c_str(), "w");
+        if (!f) fail("bench_rig: cannot write {}", path);
+        for (const auto& s : r.signals)
+          for (std::size_t i = 0; i < s.values.size(); ++i)
+            fmt::print(f, "{},{:.17g},{:.17g}\n", s.id, r.time[i], s.values[i]);
+        for (std::size_t i = 0; i < r.modal.size(); ++i)
+          for (Eigen::Index k = 0; k < r.modal[i].size(); ++k)
+            fmt::print(f, "q{},{:.17g},{:.17g}\n", k, r.modal_time[i], r.modal[i](k));
+        std::fclose(f);
+      }
     }
     fmt::print("goal: flexible wall/sim below 1 (faster than real time on one core)\n");
   } catch (const Error& e) {

@@ -93,15 +93,42 @@ struct FloatingFrameTerms {
 
 namespace detail {
 // out[k*W + l] = Σ_q a[q*n + k] x[q*W + l] for a matrix stored by columns (n x n), summed over q
-// in ascending order for every lane.
+// in ascending order for every lane. Four columns at a time: each output is loaded and stored
+// once per four columns instead of once per column (the same sums in the same order).
 template <int W>
 inline void columns_times(const double* a, int n, const double* x, double* out) {
   const std::size_t un = static_cast<std::size_t>(n), len = un * static_cast<std::size_t>(W);
+  constexpr std::size_t uw = static_cast<std::size_t>(W);
 #pragma omp simd
   for (std::size_t i = 0; i < len; ++i) out[i] = 0.0;
-  for (std::size_t q = 0; q < un; ++q) {
+  std::size_t q = 0;
+  for (; q + 4 <= un; q += 4) {
+    const double* c0 = a + q * un;
+    const double* c1 = c0 + un;
+    const double* c2 = c1 + un;
+    const double* c3 = c2 + un;
+    const double* x0 = x + q * uw;
+    if constexpr (W == 1) {
+      const double s0 = x0[0], s1 = x0[1], s2 = x0[2], s3 = x0[3];
+#pragma omp simd
+      for (std::size_t k = 0; k < un; ++k)
+        out[k] = (((out[k] + c0[k] * s0) + c1[k] * s1) + c2[k] * s2) + c3[k] * s3;
+    } else {
+      const double* x1 = x0 + uw;
+      const double* x2 = x1 + uw;
+      const double* x3 = x2 + uw;
+      for (std::size_t k = 0; k < un; ++k) {
+        const double a0 = c0[k], a1 = c1[k], a2 = c2[k], a3 = c3[k];
+        double* o = out + k * uw;
+#pragma omp simd
+        for (std::size_t l = 0; l < uw; ++l)
+          o[l] = (((o[l] + a0 * x0[l]) + a1 * x1[l]) + a2 * x2[l]) + a3 * x3[l];
+      }
+    }
+  }
+  for (; q < un; ++q) {
     const double* col = a + q * un;
-    const double* xq = x + q * static_cast<std::size_t>(W);
+    const double* xq = x + q * uw;
     if constexpr (W == 1) {
       const double s = xq[0];
 #pragma omp simd
@@ -110,7 +137,7 @@ inline void columns_times(const double* a, int n, const double* x, double* out) 
       for (std::size_t k = 0; k < un; ++k) {
         const double c = col[k];
 #pragma omp simd
-        for (int l = 0; l < W; ++l) out[k * W + static_cast<std::size_t>(l)] += c * xq[l];
+        for (std::size_t l = 0; l < uw; ++l) out[k * uw + l] += c * xq[l];
       }
     }
   }
@@ -150,20 +177,32 @@ void floating_frame_terms(const FloatingFrameModel& model, const double* w, cons
       for (int l = 0; l < W; ++l) out.su[i * W + l] += s * w[k * W + l];
     }
   }
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      double x_ij[W] = {}, x_ji[W] = {}, y_ij[W] = {};
-      for (int k = 0; k < nm; ++k) {
-        const double pij = P(i, j, k), pji = P(j, i, k);
+  // X_ij = Σ_k P(i,j,k) w_k, Y_ij = Σ_k w_k V(i,j,k) and C_ji = Σ_k ẇ_k (P(j,i,k) + V(i,j,k))
+  // (used below) in one sweep over the modes: 27 independent sums (each in ascending k, as a
+  // sum of its own), so that one lane is not bound by the latency of one addition after another.
+  double xs[9][W] = {}, ys[9][W] = {}, c[9][W] = {};
+  for (int k = 0; k < nm; ++k) {
+    const double* wk = w + k * W;
+    const double* wdk = wd + k * W;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const int ij = i * 3 + j, ji = j * 3 + i;
+        const double p = P(i, j, k), pt = P(j, i, k);
+        const double* v =
+            out.v.data() + (static_cast<std::size_t>(ij) * unm + static_cast<std::size_t>(k)) * W;
 #pragma omp simd
         for (int l = 0; l < W; ++l) {
-          x_ij[l] += pij * w[k * W + l];
-          x_ji[l] += pji * w[k * W + l];
-          y_ij[l] += w[k * W + l] * V(i, j, k, l);
+          xs[ij][l] += p * wk[l];
+          ys[ij][l] += wk[l] * v[l];
+          c[ji][l] += wdk[l] * (pt + v[l]);
         }
       }
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const int ij = i * 3 + j, ji = j * 3 + i;
 #pragma omp simd
-      for (int l = 0; l < W; ++l) uu[i * 3 + j][l] = model.xx0[i][j] + x_ij[l] + x_ji[l] + y_ij[l];
+      for (int l = 0; l < W; ++l) uu[ij][l] = model.xx0[i][j] + xs[ij][l] + xs[ji][l] + ys[ij][l];
     }
   // J = tr(U) I − U.
   for (int l = 0; l < W; ++l) {
@@ -179,28 +218,16 @@ void floating_frame_terms(const FloatingFrameModel& model, const double* w, cons
 #pragma omp simd
       for (int l = 0; l < W; ++l) dst[l] = 0.0;
       for (int b = 0; b < 3; ++b)
-        for (int c = 0; c < 3; ++c) {
-          const int e = detail::eps(a, b, c);
+        for (int d = 0; d < 3; ++d) {
+          const int e = detail::eps(a, b, d);
           if (e == 0) continue;
-          const double p = P(b, c, k);
+          const double p = P(b, d, k);
 #pragma omp simd
-          for (int l = 0; l < W; ++l) dst[l] += e * (p + V(c, b, k, l));
+          for (int l = 0; l < W; ++l) dst[l] += e * (p + V(d, b, k, l));
         }
     }
 
-  // C_ba = ∫ρ u_b (Φẇ)_a = Σ_k ẇ_k (P(b,a,k) + V(a,b,k)), and Φᵀ ω̃ Φ ẇ.
-  double c[9][W];
-  for (int b = 0; b < 3; ++b)
-    for (int a = 0; a < 3; ++a) {
-      double acc[W] = {};
-      for (int k = 0; k < nm; ++k) {
-        const double p = P(b, a, k);
-#pragma omp simd
-        for (int l = 0; l < W; ++l) acc[l] += wd[k * W + l] * (p + V(a, b, k, l));
-      }
-#pragma omp simd
-      for (int l = 0; l < W; ++l) c[b * 3 + a][l] = acc[l];
-    }
+  // C_ba = ∫ρ u_b (Φẇ)_a = Σ_k ẇ_k (P(b,a,k) + V(a,b,k)): summed above, c[b*3 + a].
   // gwd = Σ_ij ω̃_ij ∫ρ Φ_iᵀ Φ_j ẇ = Σ_m ω_m G_m ẇ, ω̃_ij = −ε_ijm ω_m.
   for (int m3 = 0; m3 < 3; ++m3)
     detail::columns_times<W>(model.gyro_cols.data() + static_cast<std::size_t>(m3) * unm * unm, nm,

@@ -44,24 +44,33 @@ struct Content {
   std::vector<std::size_t> other, count;
   sunindextype last_flag = 0;
 
-  // 0, or the 1-based column of the first zero pivot.
-  std::size_t factorize(const double* a) {
-    // Rows with the diagonal and at most one other nonzero.
+  // Newton matrix given as a Jacobian and γ (set_newton_jacobian) for the next setup.
+  const double* jacobian = nullptr;
+  double gamma = 0;
+  bool new_jacobian = false, pattern_known = false;
+
+  // count[i], other[i]: the off-diagonal nonzeros of row i and the column of the last of them.
+  template <class Entry>
+  void find_pattern(Entry entry) {
     std::fill(count.begin(), count.end(), 0);
     std::fill(other.begin(), other.end(), n);
-    for (std::size_t j = 0; j < n; ++j) {
-      const double* cj = a + j * n;
+    for (std::size_t j = 0; j < n; ++j)
       for (std::size_t i = 0; i < n; ++i)
-        if (cj[i] != 0.0 && i != j) ++count[i], other[i] = j;
-    }
-    auto candidate = [&](std::size_t i) { return count[i] <= 1 && a[i * n + i] != 0.0; };
+        if (i != j && entry(i, j) != 0.0) ++count[i], other[i] = j;
+  }
+
+  // 0, or the 1-based column of the first zero pivot. entry(i, j): the Newton matrix's (i, j).
+  template <class Entry>
+  std::size_t factorize(Entry entry) {
+    // Rows with the diagonal and at most one other nonzero (count and other from find_pattern).
+    auto candidate = [&](std::size_t i) { return count[i] <= 1 && entry(i, i) != 0.0; };
     elim.clear();
     kept.clear();
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t p = other[i];
       // Eliminated only if its partner is kept (no chains).
       if (candidate(i) && (p == n || !candidate(p)))
-        elim.push_back({i, p, a[i * n + i], p == n ? 0.0 : a[p * n + i]});
+        elim.push_back({i, p, entry(i, i), p == n ? 0.0 : entry(i, p)});
       else
         kept.push_back(i);
     }
@@ -72,19 +81,44 @@ struct Content {
     work.resize(m);
     // The reduced matrix on K.
     for (std::size_t c = 0; c < m; ++c) {
-      const double* src = a + kept[c] * n;
       double* dst = lu.data() + c * m;
-      for (std::size_t r = 0; r < m; ++r) dst[r] = src[kept[r]];
+      for (std::size_t r = 0; r < m; ++r) dst[r] = entry(kept[r], kept[c]);
     }
     for (std::size_t e = 0; e < elim.size(); ++e) {
       const Eliminated& el = elim[e];
-      const double* ci = a + el.i * n;
       double* s = scaled.data() + e * m;
-      for (std::size_t r = 0; r < m; ++r) s[r] = ci[kept[r]] / el.d;
+      for (std::size_t r = 0; r < m; ++r) s[r] = entry(kept[r], el.i) / el.d;
       if (el.p == n || el.a == 0.0) continue;
       double* cp = lu.data() + kept_index[el.p] * m;
       for (std::size_t r = 0; r < m; ++r) cp[r] -= s[r] * el.a;
     }
+    return decompose();
+  }
+
+  // From the SUNMatrix (column-major).
+  std::size_t factorize_matrix(const double* a) {
+    auto entry = [a, this](std::size_t i, std::size_t j) { return a[j * n + i]; };
+    find_pattern(entry);
+    pattern_known = false;
+    return factorize(entry);
+  }
+
+  // From J and γ: the entries SUNMatScaleAddI(−γ, J) forms, (−γ) J_ij and (−γ) J_ii + 1, read
+  // where they are needed. The pattern (a property of J) is found once per Jacobian.
+  std::size_t factorize_jacobian() {
+    const double* jd = jacobian;
+    const double c = -gamma;
+    auto entry = [jd, c, this](std::size_t i, std::size_t j) {
+      const double v = c * jd[j * n + i];
+      return i == j ? v + 1.0 : v;
+    };
+    if (new_jacobian || !pattern_known) find_pattern(entry);
+    pattern_known = true;
+    return factorize(entry);
+  }
+
+  // LU with partial pivoting of lu (m x m), in place.
+  std::size_t decompose() {
     for (std::size_t k = 0; k < m; ++k) {
       double* ck = lu.data() + k * m;
       std::size_t p = k;
@@ -152,7 +186,13 @@ int setup(SUNLinearSolver s, SUNMatrix a) {
   Content& c = content(s);
   // As SUNLinSol_Dense: a zero pivot is a recoverable failure (the integrator retries with a
   // smaller step), flagged with its 1-based column.
-  const std::size_t zero = c.factorize(SM_DATA_D(a));
+  std::size_t zero;
+  if (c.jacobian) {
+    zero = c.factorize_jacobian();
+    c.jacobian = nullptr;  // for this setup only
+  } else {
+    zero = c.factorize_matrix(SM_DATA_D(a));
+  }
   c.last_flag = static_cast<sunindextype>(zero);
   return zero == 0 ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
 }
@@ -187,6 +227,14 @@ int free_solver(SUNLinearSolver s) {
 }
 
 }  // namespace
+
+void set_newton_jacobian(SUNLinearSolver s, const double* jacobian, double gamma,
+                         bool new_jacobian) {
+  Content& c = content(s);
+  c.jacobian = jacobian;
+  c.gamma = gamma;
+  c.new_jacobian = new_jacobian;
+}
 
 SUNLinearSolver make_dense_lu_solver(int n, SUNContext ctx) {
   SUNLinearSolver s = SUNLinSolNewEmpty(ctx);

@@ -49,11 +49,31 @@ struct OdeIntegrator::Impl {
   std::vector<double> lane_y, lane_f;
   long steps_before = 0, jacobian_step = 0;  // steps of earlier restarts; step of the Jacobian
 
-  static int jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix j, void* user, N_Vector tmp1,
-                 N_Vector tmp2, N_Vector) {
+  // CVODE's linear-system function (CVodeSetLinSysFn): the Jacobian, new unless jok, is kept
+  // here in `jacobian` and handed with γ to the dense LU solver, which forms the entries of
+  // I − γJ it needs itself (set_newton_jacobian); CVODE's matrix is left untouched, saving its
+  // copy of the saved Jacobian and its I − γJ pass per factorization. Same matrices otherwise.
+  static int linsys(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix, sunbooleantype jok,
+                    sunbooleantype* jcur, sunrealtype gamma, void* user, N_Vector tmp1,
+                    N_Vector tmp2, N_Vector) {
     auto* self = static_cast<Impl*>(user);
-    const auto n = static_cast<std::size_t>(SM_COLUMNS_D(j));
-    double* jd = SM_DATA_D(j);
+    const auto n = static_cast<std::size_t>(N_VGetLength(y));
+    const bool fresh = !jok || self->jacobian.size() != n * n;
+    if (fresh) {
+      const int r = jac(t, y, fy, self, tmp1, tmp2);
+      if (r != 0) {
+        self->jacobian.clear();  // incomplete: never reused
+        return r;
+      }
+    }
+    *jcur = fresh ? SUNTRUE : SUNFALSE;
+    set_newton_jacobian(self->ls, self->jacobian.data(), gamma, fresh);
+    return 0;
+  }
+
+  // The difference-quotient Jacobian into `jacobian` (or the kept one, replayed after a reset).
+  static int jac(sunrealtype t, N_Vector y, N_Vector fy, Impl* self, N_Vector tmp1, N_Vector tmp2) {
+    const auto n = static_cast<std::size_t>(N_VGetLength(y));
     long nst = 0;
     CVodeGetNumSteps(self->mem, &nst);
     const long every = self->opt.jacobian_every > 0 ? self->opt.jacobian_every : 51;
@@ -61,10 +81,11 @@ struct OdeIntegrator::Impl {
         self->steps_before + nst - self->jacobian_step < every) {
       self->replay = false;
       ++self->replays;
-      std::memcpy(jd, self->jacobian.data(), sizeof(double) * n * n);
       return 0;
     }
     self->replay = false;
+    self->jacobian.resize(n * n);
+    double* jd = self->jacobian.data();
     self->jacobian_step = self->steps_before + nst;
     // As cvLsDenseDQJac (SUNDIALS 6): increment max(√u |y_j|, minInc / ewt_j).
     N_Vector ewt = tmp2;
@@ -108,14 +129,13 @@ struct OdeIntegrator::Impl {
           for (std::size_t i = 0; i < n; ++i) col[i] = inv * fl[i * w] - inv * f0[i];
         }
       }
-      self->jacobian.assign(jd, jd + n * n);
       return 0;
     }
     for (std::size_t c = 0; c < n; ++c) {
       const double saved = yd[c];
       const double inc = std::max(srur * std::abs(saved), min_inc / ew[c]);
       yd[c] += inc;
-      const int r = f(t, y, tmp1, user);
+      const int r = f(t, y, tmp1, self);
       ++self->own_jacobian_rhs;
       yd[c] = saved;
       if (r != 0) return r;
@@ -123,7 +143,6 @@ struct OdeIntegrator::Impl {
       double* col = jd + c * n;
       for (std::size_t i = 0; i < n; ++i) col[i] = inv * f1[i] - inv * f0[i];
     }
-    self->jacobian.assign(jd, jd + n * n);
     return 0;
   }
 
@@ -203,7 +222,7 @@ void OdeIntegrator::reset(double t0, const double* y0, bool keep_jacobian) {
     m.replays = 0;
     m.lane_calls = 0;
     if ((keep_jacobian || m.lanes > 0) && !m.own_jacobian) {
-      m.check(CVodeSetJacFn(m.mem, Impl::jac), "CVodeSetJacFn");
+      m.check(CVodeSetLinSysFn(m.mem, Impl::linsys), "CVodeSetLinSysFn");
       m.own_jacobian = true;
     }
     m.replay = keep_jacobian;

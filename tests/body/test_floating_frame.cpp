@@ -165,3 +165,36 @@ TEST(FloatingFrame, RigidBodyIsTheNoModeCase) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(t.qw[i], gyro(i), 1e-12 * gyro.norm());
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(t.qw[i], qref(3 + i), 1e-12 * gyro.norm());
 }
+
+namespace {
+
+// The kernel's matrix-vector product (four columns at a time, for each lane) against the plain
+// definition out_k = Σ_q a_kq x_q summed one column after the other in ascending q: the same
+// additions in the same order (no fused operations, -ffp-contract=off), so bit for bit, for
+// sizes with and without a remainder of the four-column blocks and for one and several lanes.
+template <int W>
+void check_columns_times(int n, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto un = static_cast<std::size_t>(n);
+  std::vector<double> a(un * un), x(un * W), out(un * W), ref(un * W, 0.0);
+  for (double& v : a) v = u(gen);
+  for (double& v : x) v = u(gen);
+  for (std::size_t q = 0; q < un; ++q)
+    for (std::size_t k = 0; k < un; ++k)
+      for (std::size_t l = 0; l < static_cast<std::size_t>(W); ++l)
+        ref[k * W + l] += a[q * un + k] * x[q * W + l];
+  flexrail::kernels::detail::columns_times<W>(a.data(), n, x.data(), out.data());
+  for (std::size_t i = 0; i < ref.size(); ++i)
+    ASSERT_EQ(out[i], ref[i]) << "n " << n << " at " << i;
+}
+
+}  // namespace
+
+TEST(FloatingFrame, BlockedProductIsThePlainSumBitForBit) {
+  for (int n : {1, 3, 4, 7, 12, 62}) {
+    check_columns_times<1>(n, 3u + static_cast<unsigned>(n));
+    check_columns_times<3>(n, 5u + static_cast<unsigned>(n));
+    check_columns_times<8>(n, 7u + static_cast<unsigned>(n));
+  }
+}

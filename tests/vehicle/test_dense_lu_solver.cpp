@@ -1,12 +1,14 @@
 // The rig's dense LU linear solver (solver/integrate/dense_lu_solver) with its elimination of
 // kinematic rows (a diagonal and at most one other nonzero), against Eigen's LU of the whole
-// matrix.
+// matrix; and the Newton matrix handed over as J and γ (set_newton_jacobian, the path of CVODE's
+// linear-system function) against the same matrix formed by SUNDIALS' own SUNMatScaleAddI.
 #include <gtest/gtest.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <random>
 
 #include "solver/integrate/dense_lu_solver.hpp"
@@ -99,6 +101,78 @@ TEST(DenseLuSolver, SingularReducedMatrixIsAFailure) {
   a(3, 2) = 1, a(3, 3) = 1, a(3, 0) = 0.5;
   Eigen::VectorXd b = Eigen::VectorXd::Ones(4), x;
   EXPECT_GT(solve_with(a, b, x), 0);
+}
+
+// J and γ handed over directly give the same factorization as SUNMatScaleAddI(−γ, J) handed over
+// as a matrix, bit for bit: the solver reads the very entries (−γ) J_ij and (−γ) J_ii + 1 that
+// SUNDIALS forms (one multiplication, one addition, no fused operations: -ffp-contract=off), so
+// the LU and the solutions must be identical, not merely close. Also with J kept for a second γ
+// (the pattern of kinematic rows reused) and after a new J of another pattern.
+TEST(DenseLuSolver, JacobianAndGammaGiveTheMatrixPathBitForBit) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int np = 20, nv = 23, n = np + nv;
+  auto jacobian = [&](bool with_chain) {
+    // A first-order mechanical Jacobian: ẋ_i = v_i (one 1 per position row), dense velocity rows.
+    Eigen::MatrixXd j = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 0; i < np; ++i) j(i, np + i) = 1.0;
+    j(0, np) = 0.0;  // a row without any nonzero
+    if (with_chain) j(1, 2) = 1.0, j(1, np + 1) = 0.0;
+    for (int i = np; i < n; ++i)
+      for (int c = 0; c < n; ++c) j(i, c) = 1e4 * u(rng);
+    return j;
+  };
+  SUNContext ctx = nullptr;
+  SUNContext_Create(nullptr, &ctx);
+  SUNMatrix m = SUNDenseMatrix(n, n, ctx), unused = SUNDenseMatrix(n, n, ctx);
+  N_Vector bv = N_VNew_Serial(n, ctx), x1 = N_VNew_Serial(n, ctx), x2 = N_VNew_Serial(n, ctx);
+  for (int i = 0; i < n; ++i) NV_Ith_S(bv, i) = u(rng);
+  // The matrix handed with J and γ is never read: NaN everywhere would show if it were.
+  for (int c = 0; c < n; ++c)
+    for (int i = 0; i < n; ++i) SM_ELEMENT_D(unused, i, c) = std::nan("");
+  SUNLinearSolver by_matrix = flexrail::integrate::make_dense_lu_solver(n, ctx);
+  SUNLinearSolver by_jacobian = flexrail::integrate::make_dense_lu_solver(n, ctx);
+  SUNLinSolInitialize(by_matrix);
+  SUNLinSolInitialize(by_jacobian);
+  Eigen::MatrixXd j = jacobian(false);
+  struct Case {
+    double gamma;
+    bool new_jacobian, chain;
+  };
+  for (const Case& k : {Case{1e-5, true, false}, Case{3e-4, false, false}, Case{2e-5, true, true},
+                        Case{7e-6, false, true}}) {
+    if (k.new_jacobian) j = jacobian(k.chain);
+    for (int c = 0; c < n; ++c)
+      for (int i = 0; i < n; ++i) SM_ELEMENT_D(m, i, c) = j(i, c);
+    ASSERT_EQ(SUNMatScaleAddI(-k.gamma, m), 0);
+    ASSERT_EQ(SUNLinSolSetup(by_matrix, m), 0);
+    ASSERT_EQ(SUNLinSolSolve(by_matrix, m, x1, bv, 0.0), 0);
+    flexrail::integrate::set_newton_jacobian(by_jacobian, j.data(), k.gamma, k.new_jacobian);
+    ASSERT_EQ(SUNLinSolSetup(by_jacobian, unused), 0);
+    ASSERT_EQ(SUNLinSolSolve(by_jacobian, unused, x2, bv, 0.0), 0);
+    for (int i = 0; i < n; ++i)
+      ASSERT_EQ(NV_Ith_S(x1, i), NV_Ith_S(x2, i)) << "gamma " << k.gamma << " row " << i;
+    // And the solution is one: the residual of the matrix SUNDIALS formed. A backward stable LU
+    // (partial pivoting, n = 43) leaves a residual of a few n ε ‖A‖ ‖x‖; 1e-12 leaves a margin.
+    double r2 = 0, a2 = 0, x2n = 0;
+    for (int i = 0; i < n; ++i) {
+      double ax = 0;
+      for (int c = 0; c < n; ++c)
+        ax += SM_ELEMENT_D(m, i, c) * NV_Ith_S(x1, c),
+            a2 += SM_ELEMENT_D(m, i, c) * SM_ELEMENT_D(m, i, c);
+      r2 += (ax - NV_Ith_S(bv, i)) * (ax - NV_Ith_S(bv, i));
+      x2n += NV_Ith_S(x1, i) * NV_Ith_S(x1, i);
+    }
+    EXPECT_LT(std::sqrt(r2), 1e-12 * std::sqrt(a2 * x2n)) << "gamma " << k.gamma;
+  }
+  SUNLinSolFree(by_matrix);
+  SUNLinSolFree(by_jacobian);
+  N_VDestroy(bv);
+  N_VDestroy(x1);
+  N_VDestroy(x2);
+  SUNMatDestroy(m);
+  SUNMatDestroy(unused);
+  SUNContext_Free(&ctx);
 }
 
 }  // namespace
