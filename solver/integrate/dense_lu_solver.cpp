@@ -140,26 +140,78 @@ struct Content {
     return 0;
   }
 
+  // Four columns at a time (each entry of y loaded and stored once per four columns; the small
+  // triangles inside a block first): every entry receives the same subtractions in the same
+  // order as one column after the other, so the same bits.
   void solve(double* x) {
     double* y = work.data();
     for (std::size_t r = 0; r < m; ++r) y[r] = x[kept[r]];
-    for (std::size_t e = 0; e < elim.size(); ++e) {
+    const std::size_t ne = elim.size();
+    std::size_t e = 0;
+    for (; e + 4 <= ne; e += 4) {
+      const double b0 = x[elim[e].i], b1 = x[elim[e + 1].i], b2 = x[elim[e + 2].i],
+                   b3 = x[elim[e + 3].i];
+      const double* s0 = scaled.data() + e * m;
+      const double* s1 = s0 + m;
+      const double* s2 = s1 + m;
+      const double* s3 = s2 + m;
+      for (std::size_t r = 0; r < m; ++r)
+        y[r] = (((y[r] - s0[r] * b0) - s1[r] * b1) - s2[r] * b2) - s3[r] * b3;
+    }
+    for (; e < ne; ++e) {
       const double bi = x[elim[e].i];
       const double* s = scaled.data() + e * m;
       for (std::size_t r = 0; r < m; ++r) y[r] -= s[r] * bi;
     }
     for (std::size_t k = 0; k < m; ++k)
       if (pivot[k] != k) std::swap(y[k], y[pivot[k]]);
-    for (std::size_t k = 0; k < m; ++k) {  // L y = P b, L unit lower, by columns
+    std::size_t k = 0;
+    for (; k + 4 <= m; k += 4) {  // L y = P b, L unit lower, by columns
+      const double* c0 = lu.data() + k * m;
+      const double* c1 = c0 + m;
+      const double* c2 = c1 + m;
+      const double* c3 = c2 + m;
+      y[k + 1] -= y[k] * c0[k + 1];
+      y[k + 2] -= y[k] * c0[k + 2];
+      y[k + 2] -= y[k + 1] * c1[k + 2];
+      y[k + 3] -= y[k] * c0[k + 3];
+      y[k + 3] -= y[k + 1] * c1[k + 3];
+      y[k + 3] -= y[k + 2] * c2[k + 3];
+      const double y0 = y[k], y1 = y[k + 1], y2 = y[k + 2], y3 = y[k + 3];
+      for (std::size_t i = k + 4; i < m; ++i)
+        y[i] = (((y[i] - y0 * c0[i]) - y1 * c1[i]) - y2 * c2[i]) - y3 * c3[i];
+    }
+    for (; k < m; ++k) {
       const double* ck = lu.data() + k * m;
       const double yk = y[k];
       for (std::size_t i = k + 1; i < m; ++i) y[i] -= yk * ck[i];
     }
-    for (std::size_t k = m; k-- > 0;) {  // U x = y, by columns
-      const double* ck = lu.data() + k * m;
-      y[k] /= ck[k];
-      const double yk = y[k];
-      for (std::size_t i = 0; i < k; ++i) y[i] -= yk * ck[i];
+    std::size_t top = m;  // U x = y, by columns from the last: columns top-1 down to top-4
+    for (; top >= 4; top -= 4) {
+      const std::size_t k3 = top - 1, k2 = top - 2, k1 = top - 3, k0 = top - 4;
+      const double* c3 = lu.data() + k3 * m;
+      const double* c2 = lu.data() + k2 * m;
+      const double* c1 = lu.data() + k1 * m;
+      const double* c0 = lu.data() + k0 * m;
+      y[k3] /= c3[k3];
+      y[k2] -= y[k3] * c3[k2];
+      y[k1] -= y[k3] * c3[k1];
+      y[k0] -= y[k3] * c3[k0];
+      y[k2] /= c2[k2];
+      y[k1] -= y[k2] * c2[k1];
+      y[k0] -= y[k2] * c2[k0];
+      y[k1] /= c1[k1];
+      y[k0] -= y[k1] * c1[k0];
+      y[k0] /= c0[k0];
+      const double y3 = y[k3], y2 = y[k2], y1 = y[k1], y0 = y[k0];
+      for (std::size_t i = 0; i < k0; ++i)
+        y[i] = (((y[i] - y3 * c3[i]) - y2 * c2[i]) - y1 * c1[i]) - y0 * c0[i];
+    }
+    for (std::size_t kk = top; kk-- > 0;) {
+      const double* ck = lu.data() + kk * m;
+      y[kk] /= ck[kk];
+      const double yk = y[kk];
+      for (std::size_t i = 0; i < kk; ++i) y[i] -= yk * ck[i];
     }
     for (std::size_t r = 0; r < m; ++r) x[kept[r]] = y[r];
     for (const Eliminated& el : elim)
