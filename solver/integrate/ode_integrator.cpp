@@ -1,5 +1,6 @@
 #include "solver/integrate/ode_integrator.hpp"
 
+#include <arkode/arkode_arkstep.h>
 #include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -21,11 +22,20 @@ namespace flexrail::integrate {
 Method parse_method(const std::string& name) {
   if (name == "cvode-bdf") return Method::CvodeBdf;
   if (name == "arkode-erk") return Method::ArkodeErk;
-  fail("unknown integration method '{}' (expected cvode-bdf or arkode-erk)", name);
+  if (name == "arkode-dirk") return Method::ArkodeDirk;
+  fail("unknown integration method '{}' (expected cvode-bdf, arkode-erk or arkode-dirk)", name);
 }
 
 std::string method_name(Method m) {
-  return m == Method::CvodeBdf ? "cvode-bdf" : "arkode-erk";
+  switch (m) {
+    case Method::CvodeBdf:
+      return "cvode-bdf";
+    case Method::ArkodeErk:
+      return "arkode-erk";
+    case Method::ArkodeDirk:
+      return "arkode-dirk";
+  }
+  return "?";
 }
 
 struct OdeIntegrator::Impl {
@@ -33,6 +43,7 @@ struct OdeIntegrator::Impl {
   OdeOptions opt;
   SUNContext ctx = nullptr;
   N_Vector y = nullptr;
+  N_Vector abstol = nullptr;  // per-component absolute tolerances (OdeOptions::atol_vector)
   SUNMatrix a = nullptr;
   SUNLinearSolver ls = nullptr;
   void* mem = nullptr;
@@ -153,15 +164,27 @@ OdeIntegrator::OdeIntegrator(int size, Rhs rhs, const OdeOptions& options)
   impl_->check(SUNContext_Create(nullptr, &impl_->ctx), "context creation");
   impl_->y = N_VNew_Serial(size, impl_->ctx);
   N_VConst(0.0, impl_->y);
+  if (!options.atol_vector.empty()) {
+    if (options.atol_vector.size() != static_cast<std::size_t>(size))
+      fail("{} absolute tolerances for an ODE system of size {}", options.atol_vector.size(), size);
+    for (double v : options.atol_vector)
+      if (!(v > 0)) fail("absolute tolerance {} must be positive", v);
+    impl_->abstol = N_VNew_Serial(size, impl_->ctx);
+    std::memcpy(N_VGetArrayPointer(impl_->abstol), options.atol_vector.data(),
+                sizeof(double) * options.atol_vector.size());
+  }
 }
 
 OdeIntegrator::~OdeIntegrator() {
   if (impl_->mem) {
     if (impl_->opt.method == Method::CvodeBdf)
       CVodeFree(&impl_->mem);
+    else if (impl_->opt.method == Method::ArkodeDirk)
+      ARKStepFree(&impl_->mem);
     else
       ERKStepFree(&impl_->mem);
   }
+  if (impl_->abstol) N_VDestroy(impl_->abstol);
   if (impl_->ls) SUNLinSolFree(impl_->ls);
   if (impl_->a) SUNMatDestroy(impl_->a);
   if (impl_->y) N_VDestroy(impl_->y);
@@ -180,7 +203,12 @@ void OdeIntegrator::reset(double t0, const double* y0, bool keep_jacobian) {
       m.a = SUNDenseMatrix(size_, size_, m.ctx);
       m.ls = make_dense_lu_solver(size_, m.ctx);
       m.check(CVodeSetLinearSolver(m.mem, m.ls, m.a), "CVodeSetLinearSolver");
-      m.check(CVodeSStolerances(m.mem, m.opt.rtol, m.opt.atol), "CVodeSStolerances");
+      if (m.abstol)
+        m.check(CVodeSVtolerances(m.mem, m.opt.rtol, m.abstol), "CVodeSVtolerances");
+      else
+        m.check(CVodeSStolerances(m.mem, m.opt.rtol, m.opt.atol), "CVodeSStolerances");
+      if (m.opt.stab_limit_detection)
+        m.check(CVodeSetStabLimDet(m.mem, SUNTRUE), "CVodeSetStabLimDet");
       m.check(CVodeSetMaxOrd(m.mem, m.opt.max_order), "CVodeSetMaxOrd");
       m.check(CVodeSetMaxNumSteps(m.mem, m.opt.max_steps), "CVodeSetMaxNumSteps");
       if (m.opt.max_step > 0) m.check(CVodeSetMaxStep(m.mem, m.opt.max_step), "CVodeSetMaxStep");
@@ -207,12 +235,49 @@ void OdeIntegrator::reset(double t0, const double* y0, bool keep_jacobian) {
       m.own_jacobian = true;
     }
     m.replay = keep_jacobian;
+  } else if (m.opt.method == Method::ArkodeDirk) {
+    // ARKStep, implicit part only: a one-step method, so a restart loses no history. Newton
+    // on the same dense LU, ARKODE's dense difference-quotient Jacobian.
+    if (!m.mem) {
+      m.mem = ARKStepCreate(nullptr, Impl::f, t0, m.y, m.ctx);
+      if (!m.mem) fail("SUNDIALS ARKStepCreate failed");
+      m.check(ARKStepSetUserData(m.mem, &m), "ARKStepSetUserData");
+      m.a = SUNDenseMatrix(size_, size_, m.ctx);
+      m.ls = make_dense_lu_solver(size_, m.ctx);
+      m.check(ARKStepSetLinearSolver(m.mem, m.ls, m.a), "ARKStepSetLinearSolver");
+      if (m.abstol)
+        m.check(ARKStepSVtolerances(m.mem, m.opt.rtol, m.abstol), "ARKStepSVtolerances");
+      else
+        m.check(ARKStepSStolerances(m.mem, m.opt.rtol, m.opt.atol), "ARKStepSStolerances");
+      if (!m.opt.dirk_table.empty()) {
+        if (ARKStepSetTableName(m.mem, m.opt.dirk_table.c_str(), "ARKODE_ERK_NONE") < 0)
+          fail("unknown ARKODE DIRK table '{}' (e.g. ARKODE_SDIRK_5_3_4)", m.opt.dirk_table);
+      }
+      m.check(ARKStepSetMaxNumSteps(m.mem, m.opt.max_steps), "ARKStepSetMaxNumSteps");
+      if (m.opt.max_step > 0)
+        m.check(ARKStepSetMaxStep(m.mem, m.opt.max_step), "ARKStepSetMaxStep");
+      if (m.opt.initial_step > 0)
+        m.check(ARKStepSetInitStep(m.mem, m.opt.initial_step), "ARKStepSetInitStep");
+      if (m.opt.setup_every > 0)
+        m.check(ARKStepSetLSetupFrequency(m.mem, static_cast<int>(m.opt.setup_every)),
+                "ARKStepSetLSetupFrequency");
+      if (m.opt.gamma_change > 0)
+        m.check(ARKStepSetDeltaGammaMax(m.mem, m.opt.gamma_change), "ARKStepSetDeltaGammaMax");
+      if (m.opt.jacobian_every > 0)
+        m.check(ARKStepSetJacEvalFrequency(m.mem, m.opt.jacobian_every),
+                "ARKStepSetJacEvalFrequency");
+    } else {
+      m.check(ARKStepReset(m.mem, t0, m.y), "ARKStepReset");
+    }
   } else {
     if (!m.mem) {
       m.mem = ERKStepCreate(Impl::f, t0, m.y, m.ctx);
       if (!m.mem) fail("SUNDIALS ERKStepCreate failed");
       m.check(ERKStepSetUserData(m.mem, &m), "ERKStepSetUserData");
-      m.check(ERKStepSStolerances(m.mem, m.opt.rtol, m.opt.atol), "ERKStepSStolerances");
+      if (m.abstol)
+        m.check(ERKStepSVtolerances(m.mem, m.opt.rtol, m.abstol), "ERKStepSVtolerances");
+      else
+        m.check(ERKStepSStolerances(m.mem, m.opt.rtol, m.opt.atol), "ERKStepSStolerances");
       m.check(ERKStepSetMaxNumSteps(m.mem, m.opt.max_steps), "ERKStepSetMaxNumSteps");
       if (m.opt.max_step > 0)
         m.check(ERKStepSetMaxStep(m.mem, m.opt.max_step), "ERKStepSetMaxStep");
@@ -238,12 +303,15 @@ double OdeIntegrator::advance(double tout, double* y, bool one_step) {
   int flag;
   if (m.opt.method == Method::CvodeBdf)
     flag = CVode(m.mem, tout, m.y, &t, one_step ? CV_ONE_STEP : CV_NORMAL);
+  else if (m.opt.method == Method::ArkodeDirk)
+    flag = ARKStepEvolve(m.mem, tout, m.y, &t, one_step ? ARK_ONE_STEP : ARK_NORMAL);
   else
     flag = ERKStepEvolve(m.mem, tout, m.y, &t, one_step ? ARK_ONE_STEP : ARK_NORMAL);
   if (flag < 0) {
-    // Both return a malloc'd string.
-    char* name = m.opt.method == Method::CvodeBdf ? CVodeGetReturnFlagName(flag)
-                                                  : ERKStepGetReturnFlagName(flag);
+    // All return a malloc'd string.
+    char* name = m.opt.method == Method::CvodeBdf     ? CVodeGetReturnFlagName(flag)
+                 : m.opt.method == Method::ArkodeDirk ? ARKStepGetReturnFlagName(flag)
+                                                      : ERKStepGetReturnFlagName(flag);
     std::string reason(name ? name : "unknown");
     std::free(name);
     fail("time integration ({}) failed at t = {:.6g} s: {}", method_name(m.opt.method), t, reason);
@@ -275,6 +343,18 @@ OdeStats OdeIntegrator::stats() const {
     s.jacobian_lane_calls = m.lane_calls;
     CVodeGetLastStep(m.mem, &s.last_step);
     CVodeGetLastOrder(m.mem, &s.last_order);
+  } else if (m.opt.method == Method::ArkodeDirk) {
+    long v, fe = 0, fi = 0, fe_ls = 0;
+    ARKStepGetNumSteps(m.mem, &v), s.steps = v;
+    ARKStepGetNumRhsEvals(m.mem, &fe, &fi);
+    ARKStepGetNumLinRhsEvals(m.mem, &fe_ls);
+    s.rhs_evals = fe + fi + fe_ls;
+    s.jacobian_rhs_evals = fe_ls;
+    ARKStepGetNumJacEvals(m.mem, &v), s.jacobian_evals = v;
+    ARKStepGetNumLinSolvSetups(m.mem, &v), s.linear_setups = v;
+    ARKStepGetNumErrTestFails(m.mem, &v), s.error_test_failures = v;
+    ARKStepGetNumNonlinSolvConvFails(m.mem, &v), s.nonlinear_failures = v;
+    ARKStepGetLastStep(m.mem, &s.last_step);
   } else {
     long v;
     ERKStepGetNumSteps(m.mem, &v), s.steps = v;

@@ -9,15 +9,18 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace flexrail::integrate {
 
-enum class Method { CvodeBdf, ArkodeErk };
+enum class Method { CvodeBdf, ArkodeErk, ArkodeDirk };
 
 struct OdeOptions {
   Method method = Method::CvodeBdf;
   double rtol = 1e-6;
   double atol = 1e-8;
+  // Per-component absolute tolerances (size of the system; empty: atol for every component).
+  std::vector<double> atol_vector;
   int max_order = 2;          // CVODE BDF order limit (1..5)
   double max_step = 0.0;      // 0: no limit
   double initial_step = 0.0;  // 0: the integrator's own estimate
@@ -33,6 +36,11 @@ struct OdeOptions {
   // CVODE: evaluate the difference-quotient Jacobian's columns on the lane right-hand side when
   // the caller provides one (OdeIntegrator::set_lane_rhs; the same Jacobian to the bit).
   bool lane_jacobian = true;
+  // CVODE: BDF stability limit detection (CVodeSetStabLimDet; for orders 3 to 5).
+  bool stab_limit_detection = false;
+  // ARKODE ARKStep (method ArkodeDirk): the implicit table (ARKODE's DIRK table name, e.g.
+  // "ARKODE_SDIRK_5_3_4"; empty: ARKODE's default of order 4 for the implicit part).
+  std::string dirk_table;
 };
 
 struct OdeStats {
@@ -44,7 +52,7 @@ struct OdeStats {
   int last_order = 0;
 };
 
-Method parse_method(const std::string& name);  // "cvode-bdf" or "arkode-erk"
+Method parse_method(const std::string& name);  // "cvode-bdf", "arkode-erk" or "arkode-dirk"
 std::string method_name(Method m);
 
 class OdeIntegrator {

@@ -287,7 +287,7 @@ RigSpec read_rig_yaml(const std::string& path) {
   if (const auto n = root["integrator"]) {
     r.keys(n,
            {"method", "rtol", "atol", "max_order", "max_step", "jacobian_every", "setup_every",
-            "gamma_change"},
+            "gamma_change", "atol_scaling", "atol_modal", "stability_limit", "dirk_table"},
            "integrator");
     try {
       s.ode.method = integrate::parse_method(r.text(n, "method", "cvode-bdf"));
@@ -306,6 +306,23 @@ RigSpec read_rig_yaml(const std::string& path) {
     s.ode.setup_every =
         static_cast<long>(r.non_negative(n, "setup_every", static_cast<double>(s.ode.setup_every)));
     s.ode.gamma_change = r.non_negative(n, "gamma_change", s.ode.gamma_change);
+    const std::string scaling = r.text(n, "atol_scaling", "uniform");
+    if (scaling == "uniform")
+      s.atol_scaling = RigSpec::AtolScaling::Uniform;
+    else if (scaling == "modal")
+      s.atol_scaling = RigSpec::AtolScaling::Modal;
+    else
+      fail("{}: key 'atol_scaling': '{}' (expected uniform or modal)", r.at(n["atol_scaling"]),
+           scaling);
+    s.atol_modal = r.non_negative(n, "atol_modal", s.atol_modal);
+    if (const auto b = n["stability_limit"]) {
+      try {
+        s.ode.stab_limit_detection = b.as<bool>();
+      } catch (const std::exception&) {
+        fail("{}: key 'stability_limit': true or false", r.at(b));
+      }
+    }
+    s.ode.dirk_table = r.text(n, "dirk_table", "");
   }
   if (const auto n = root["sensors"]) {
     if (!n.IsSequence()) fail("{}: 'sensors' is a list of maps", r.at(n));

@@ -103,6 +103,13 @@ struct RigSpec {
   RigSuspensionSpec suspension;
   RigRunSpec run;
   integrate::OdeOptions ode;
+  // Absolute tolerances per state (docs/rig.md "Rig file", integrator): `uniform` takes ode.atol
+  // for every state; `modal` takes atol_modal for the modal coordinates and atol_modal ω_k for
+  // the modal rates (an energy-consistent norm: ω_k q_k and q̇_k weigh alike), ode.atol for the
+  // rigid and rail states.
+  enum class AtolScaling { Uniform, Modal };
+  AtolScaling atol_scaling = AtolScaling::Uniform;
+  double atol_modal = 0.0;                  // 0: ode.atol
   std::vector<body::VariableSpec> sensors;  // single nodes
   std::vector<SensorRing> rings;
 };

@@ -220,6 +220,9 @@ RigCase make_rig_case(const RigModel& model, const RigCaseOverrides& o) {
   c.output_rate = s.run.output_rate;
   c.start = s.track.start;
   c.frame_base = s.track.frame_base;
+  c.ode = s.ode;
+  c.atol_scaling = s.atol_scaling;
+  c.atol_modal = s.atol_modal;
   if (!(c.speed > 0)) fail("rig: speed {} m/s must be positive", c.speed);
   if (!(c.duration > 0)) fail("rig: duration {} s must be positive", c.duration);
   const double run_length = c.speed * c.duration;
@@ -807,6 +810,22 @@ void euler_remap(const RigModel& m, body::FlexibleBodyDynamics<1>& dyn, std::vec
 
 }  // namespace
 
+std::vector<double> rig_abs_tolerances(const RigModel& model, const RigCase& rc) {
+  const int nm = model.nm();
+  std::vector<double> tol(static_cast<std::size_t>(model.state_size()), rc.ode.atol);
+  if (rc.atol_scaling == RigSpec::AtolScaling::Uniform) return tol;
+  // States: R, (yaw, roll, spin), w (nm), V, ω, ẇ (nm), then the inertial rails.
+  const double aw = rc.atol_modal > 0 ? rc.atol_modal : rc.ode.atol;
+  for (int k = 0; k < nm; ++k) {
+    // ω_k² = K_kk / M_kk (M = I for mass-normalized modes).
+    const double mkk = model.body.modal_mass.size() > 0 ? model.body.modal_mass(k, k) : 1.0;
+    const double omega = std::sqrt(std::max(model.body.stiffness(k) / mkk, 0.0));
+    tol[static_cast<std::size_t>(6 + k)] = aw;
+    tol[static_cast<std::size_t>(12 + nm + k)] = std::max(aw * omega, aw);
+  }
+  return tol;
+}
+
 RigResult run_rig(const RigModel& model, const RigCase& rc, int modal_every) {
   const auto wall0 = std::chrono::steady_clock::now();
   const int nm = model.nm();
@@ -816,16 +835,17 @@ RigResult run_rig(const RigModel& model, const RigCase& rc, int modal_every) {
   // From the steady rolling start on smooth track nothing changes and the integrator's steps
   // grow without bound; a step past the last output must stay on the track, whose margin beyond
   // the run is 10 m (make_rig_case): steps of at most 5 m of travel.
-  integrate::OdeOptions ode_options = model.spec.ode;
+  integrate::OdeOptions ode_options = rc.ode;
   const double step_cap = 5.0 / rc.speed;
   if (!(ode_options.max_step > 0) || ode_options.max_step > step_cap)
     ode_options.max_step = step_cap;
+  ode_options.atol_vector = rig_abs_tolerances(model, rc);
   integrate::OdeIntegrator ode(
       n, [&](double t, const double* y, double* yd) { dyn.rhs(t, y, yd); }, ode_options);
   // The difference-quotient Jacobian's columns kDefaultLanes at a time on the lane right-hand
   // side (bit-equal per lane, so the same Jacobian as column by column).
   RigDynamics<kDefaultLanes> lane_dyn(model, rc, st.frame_height);
-  if (model.spec.ode.lane_jacobian)
+  if (rc.ode.lane_jacobian)
     ode.set_lane_rhs(kDefaultLanes,
                      [&](double t, const double* y, double* yd) { lane_dyn.rhs(t, y, yd); });
   std::vector<double> y = st.state, ydot(static_cast<std::size_t>(n));

@@ -80,6 +80,10 @@ struct RigCase {
   double lateral_force = 0;
   double output_rate = 1000;
   double frame_base = 2.5;  // m, see RigTrackSpec::frame_base
+  // Integrator settings (make_rig_case: the spec's; a caller may change them per run).
+  integrate::OdeOptions ode;
+  RigSpec::AtolScaling atol_scaling = RigSpec::AtolScaling::Uniform;
+  double atol_modal = 0.0;
 };
 
 struct RigCaseOverrides {
@@ -152,6 +156,8 @@ struct RigResult {
 // sensors of the spec. Error on an integrator failure (with the time) or a derailment.
 // modal_every > 0 also keeps the modal coordinates every that many samples.
 RigResult run_rig(const RigModel& model, const RigCase& rig_case, int modal_every = 0);
+// The run's absolute tolerance per state (RigCase::atol_scaling; docs/rig.md "Integrator").
+std::vector<double> rig_abs_tolerances(const RigModel& model, const RigCase& rig_case);
 
 // The sensor variables of the spec (single nodes and rings), validated against the model.
 std::vector<body::VariableSpec> rig_sensors(const RigModel& model);

@@ -307,5 +307,65 @@ TEST(FlexibleRig, BadInputMessages) {
       << build_error(ring);
 }
 
+// Largest |a − ref| over the samples relative to the reference's peak |ref|, worst of the
+// signals whose identifier ends with `suffix` (docs/rig.md "Integrator": the accuracy measure).
+double worst_difference(const RigResult& a, const RigResult& ref, const std::string& suffix) {
+  double worst = 0;
+  for (const auto& r : ref.signals) {
+    if (r.id.size() < suffix.size() ||
+        r.id.compare(r.id.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    const RigSignal* s = a.find(r.id);
+    if (!s) continue;
+    double peak = 0, diff = 0;
+    for (std::size_t i = 0; i < r.values.size(); ++i) {
+      peak = std::max(peak, std::abs(r.values[i]));
+      diff = std::max(diff, std::abs(s->values[i] - r.values[i]));
+    }
+    if (peak > 0) worst = std::max(worst, diff / peak);
+  }
+  return worst;
+}
+
+// Modal tolerance scaling (`atol_scaling: modal`): the rate of mode k gets atol ω_k, its
+// coordinate atol, every other state atol (checked against the reduced model's own ω). On the
+// coarse mesh over 0.1 s of irregular track, against a tight reference (rtol 1e-9, atol 1e-11,
+// BDF5), the scaled run at rtol 1e-5 / atol 1e-7 holds Q, Y, FY and the web stresses within
+// 1e-3 of their peaks, and takes fewer steps than the uniform atol at the same rtol and atol.
+TEST(FlexibleRig, ModalToleranceScalingAgainstATightReference) {
+  RigSpec s = test::coarse_rig(Approach::Lagrange);
+  s.track.irregularity = "erri-b176-high";
+  s.run.duration = 0.1;
+  s.rings = {radial_web_ring()};
+  const auto m = build_rig_model(s);
+  RigCase rc = make_rig_case(*m);
+  rc.ode.rtol = 1e-5, rc.ode.atol = 1e-7, rc.ode.max_order = 5;
+  rc.atol_scaling = RigSpec::AtolScaling::Modal;
+  const std::vector<double> tol = rig_abs_tolerances(*m, rc);
+  const int nm = m->nm();
+  ASSERT_EQ(tol.size(), static_cast<std::size_t>(m->state_size()));
+  const Eigen::VectorXd omega = m->reduced->omega();
+  for (int k = 0; k < nm; ++k) {
+    EXPECT_EQ(tol[static_cast<std::size_t>(6 + k)], 1e-7);
+    // ω_k from the reduction against sqrt(K_kk) of the rig's body: the same to rounding.
+    EXPECT_NEAR(tol[static_cast<std::size_t>(12 + nm + k)], 1e-7 * omega(k), 1e-12 * omega(k));
+  }
+  for (int i : {0, 1, 2, 3, 4, 5, 6 + nm, 7 + nm, 8 + nm, 9 + nm, 10 + nm, 11 + nm})
+    EXPECT_EQ(tol[static_cast<std::size_t>(i)], 1e-7);
+  RigCase ref = rc, uniform = rc;
+  ref.atol_scaling = uniform.atol_scaling = RigSpec::AtolScaling::Uniform;
+  ref.ode.rtol = 1e-9, ref.ode.atol = 1e-11;
+  const RigResult rr = run_rig(*m, ref), ru = run_rig(*m, uniform), rm = run_rig(*m, rc);
+  const char* kinds[] = {":Q", ":Y", ":FY", "SZ-L"};
+  for (const char* k : kinds) {
+    const double du = worst_difference(ru, rr, k), dm = worst_difference(rm, rr, k);
+    std::printf("  %-5s uniform %.2e  modal %.2e of the peak\n", k, du, dm);
+    EXPECT_LT(dm, 1e-3) << k;
+  }
+  std::printf("  steps: reference %ld, uniform %ld, modal %ld\n", rr.stats.steps,
+              ru.stats.steps, rm.stats.steps);
+  EXPECT_LT(rm.stats.steps, ru.stats.steps);
+}
+
 }  // namespace
 }  // namespace flexrail::vehicle

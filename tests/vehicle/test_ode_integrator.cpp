@@ -1,0 +1,117 @@
+// OdeIntegrator's tolerance and method options on problems with exact solutions: per-component
+// absolute tolerances (CVodeSVtolerances), CVODE's stability limit detection, ARKODE's DIRK.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "common/error.hpp"
+#include "solver/integrate/ode_integrator.hpp"
+
+namespace flexrail::integrate {
+namespace {
+
+// Damped oscillator x'' + 2ζω x' + ω² x = 0, state (x, x'), and its exact solution.
+constexpr double kOmega = 2 * std::numbers::pi * 1000.0, kZeta = 0.02;
+
+void oscillator(double, const double* y, double* yd) {
+  yd[0] = y[1];
+  yd[1] = -kOmega * kOmega * y[0] - 2 * kZeta * kOmega * y[1];
+}
+
+double exact_x(double t, double x0) {
+  const double wd = kOmega * std::sqrt(1 - kZeta * kZeta);
+  return x0 * std::exp(-kZeta * kOmega * t) *
+         (std::cos(wd * t) + kZeta * kOmega / wd * std::sin(wd * t));
+}
+
+struct Run {
+  OdeStats stats;
+  std::vector<double> x;  // at 1 ms intervals
+  double max_error = 0;   // |x − exact| over the samples
+};
+
+Run run(const OdeOptions& o, double x0 = 1e-6) {
+  OdeIntegrator ode(2, oscillator, o);
+  double y[2] = {x0, 0.0};
+  ode.reset(0.0, y);
+  Run r;
+  for (int k = 1; k <= 50; ++k) {
+    const double t = 1e-3 * k;
+    ode.advance(t, y);
+    r.x.push_back(y[0]);
+    r.max_error = std::max(r.max_error, std::abs(y[0] - exact_x(t, x0)));
+  }
+  r.stats = ode.stats();
+  return r;
+}
+
+// A vector of equal absolute tolerances is the scalar tolerance: CVODE forms the same weights
+// 1/(rtol |y_i| + atol_i) either way, so the runs agree to the bit (any difference would mean
+// the vector is not what CVODE uses).
+TEST(OdeIntegrator, EqualComponentTolerancesReproduceTheScalarOne) {
+  OdeOptions s;
+  s.rtol = 1e-6, s.atol = 1e-12, s.max_order = 5;
+  OdeOptions v = s;
+  v.atol_vector = {1e-12, 1e-12};
+  const Run a = run(s), b = run(v);
+  EXPECT_EQ(a.stats.steps, b.stats.steps);
+  for (std::size_t i = 0; i < a.x.size(); ++i) EXPECT_EQ(a.x[i], b.x[i]);
+}
+
+// The energy-consistent weights (rate tolerance ω times the coordinate's) on an oscillator whose
+// amplitude is under the absolute tolerance's reach: a uniform atol holds the rate x' = ω x to
+// the same absolute error as x, ω = 6283 times tighter relative to its size than x itself, and
+// takes more steps; with atol_x' = ω atol_x both components are held alike. The error of x
+// stays within 30 atol_x in both (CVODE's local control lets the global error grow over the 50
+// periods by a modest factor; measured below 10 atol_x), and the scaled run takes fewer steps.
+TEST(OdeIntegrator, ComponentTolerancesScaleTheRateByOmega) {
+  OdeOptions uniform;
+  uniform.rtol = 1e-4, uniform.atol = 1e-10, uniform.max_order = 5;
+  OdeOptions scaled = uniform;
+  scaled.atol_vector = {1e-10, 1e-10 * kOmega};
+  const Run a = run(uniform), b = run(scaled);
+  std::printf("  uniform: %ld steps, error %.2e; scaled: %ld steps, error %.2e\n", a.stats.steps,
+              a.max_error, b.stats.steps, b.max_error);
+  EXPECT_LT(b.stats.steps, a.stats.steps);
+  EXPECT_LT(b.max_error, 30 * 1e-10);
+  EXPECT_LT(a.max_error, 30 * 1e-10);
+  OdeOptions bad = uniform;
+  bad.atol_vector = {1e-10};
+  EXPECT_THROW(run(bad), Error);
+  bad.atol_vector = {1e-10, 0.0};
+  EXPECT_THROW(run(bad), Error);
+}
+
+// Stability limit detection changes CVODE's order selection only: the result stays within the
+// same error bound as without it.
+TEST(OdeIntegrator, StabilityLimitDetectionKeepsTheAccuracy) {
+  OdeOptions o;
+  o.rtol = 1e-8, o.atol = 1e-16, o.max_order = 5;
+  o.stab_limit_detection = true;
+  const Run r = run(o);
+  // rtol 1e-8 of the 1e-6 amplitude over 50 periods: 1e-12 with room for the global growth.
+  EXPECT_LT(r.max_error, 100 * 1e-8 * 1e-6);
+}
+
+// ARKODE ARKStep with an L-stable SDIRK table (order 4) on the same oscillator, against the exact
+// solution: within 100 rtol of the amplitude (local error control, 50 periods).
+TEST(OdeIntegrator, ArkodeDirkMatchesTheExactSolution) {
+  OdeOptions o;
+  o.method = Method::ArkodeDirk;
+  o.rtol = 1e-8, o.atol = 1e-16;
+  o.dirk_table = "ARKODE_SDIRK_5_3_4";
+  const Run r = run(o);
+  std::printf("  SDIRK 5-3-4: %ld steps, %ld rhs, error %.2e\n", r.stats.steps, r.stats.rhs_evals,
+              r.max_error);
+  EXPECT_GT(r.stats.steps, 0);
+  EXPECT_LT(r.max_error, 100 * 1e-8 * 1e-6);
+  o.dirk_table = "NO_SUCH_TABLE";
+  EXPECT_THROW(run(o), Error);
+  EXPECT_EQ(parse_method("arkode-dirk"), Method::ArkodeDirk);
+  EXPECT_EQ(method_name(Method::ArkodeDirk), "arkode-dirk");
+}
+
+}  // namespace
+}  // namespace flexrail::integrate
