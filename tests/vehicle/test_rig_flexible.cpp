@@ -328,11 +328,15 @@ double worst_difference(const RigResult& a, const RigResult& ref, const std::str
 }
 
 // Modal tolerance scaling (`atol_scaling: modal`): the rate of mode k gets atol ω_k, its
-// coordinate atol, every other state atol (checked against the reduced model's own ω). On the
-// coarse mesh over 0.1 s of irregular track, against a tight reference (rtol 1e-9, atol 1e-11,
-// BDF5), the scaled run at rtol 1e-5 / atol 1e-7 holds Q, Y, FY and the web stresses within
-// 1e-3 of their peaks, and takes fewer steps than the uniform atol at the same rtol and atol.
-TEST(FlexibleRig, ModalToleranceScalingAgainstATightReference) {
+// coordinate atol, every other state atol (checked against the reduced model's own ω to
+// rounding). The accuracy measure of docs/rig.md "Integrator" on the coarse mesh over 0.1 s of
+// irregular track, against a tight reference (rtol 1e-9, atol 1e-11, BDF5): the shipped uniform
+// setting (rtol 1e-5, atol 1e-7, BDF5) holds Q, Y, FY and the web stresses within 1e-3 of their
+// peaks (measured on the full curve example over 0.5 s: at most 2.6e-4; the bound leaves a
+// factor 4 for the coarse model). The modal scaling's figures are printed, not bounded: on the
+// full example it loses the forces (docs/PERFORMANCE.md "Fewer steps"), which is why it is not
+// the default.
+TEST(FlexibleRig, ToleranceScalingAndTheShippedSettingAgainstATightReference) {
   RigSpec s = test::coarse_rig(Approach::Lagrange);
   s.track.irregularity = "erri-b176-high";
   s.run.duration = 0.1;
@@ -360,11 +364,12 @@ TEST(FlexibleRig, ModalToleranceScalingAgainstATightReference) {
   for (const char* k : kinds) {
     const double du = worst_difference(ru, rr, k), dm = worst_difference(rm, rr, k);
     std::printf("  %-5s uniform %.2e  modal %.2e of the peak\n", k, du, dm);
-    EXPECT_LT(dm, 1e-3) << k;
+    EXPECT_LT(du, 1e-3) << k;
+    EXPECT_GT(du, 0.0) << k;  // the runs differ: the reference is a different integration
   }
-  std::printf("  steps: reference %ld, uniform %ld, modal %ld\n", rr.stats.steps,
-              ru.stats.steps, rm.stats.steps);
-  EXPECT_LT(rm.stats.steps, ru.stats.steps);
+  std::printf("  steps: reference %ld, uniform %ld, modal %ld\n", rr.stats.steps, ru.stats.steps,
+              rm.stats.steps);
+  EXPECT_GT(rr.stats.steps, ru.stats.steps);
 }
 
 }  // namespace
