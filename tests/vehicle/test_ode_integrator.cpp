@@ -26,17 +26,17 @@ double exact_x(double t, double x0) {
          (std::cos(wd * t) + kZeta * kOmega / wd * std::sin(wd * t));
 }
 
-struct Run {
+struct OscillatorRun {
   OdeStats stats;
   std::vector<double> x;  // at 1 ms intervals
   double max_error = 0;   // |x − exact| over the samples
 };
 
-Run run(const OdeOptions& o, double x0 = 1e-6) {
+OscillatorRun run(const OdeOptions& o, double x0 = 1e-6) {
   OdeIntegrator ode(2, oscillator, o);
   double y[2] = {x0, 0.0};
   ode.reset(0.0, y);
-  Run r;
+  OscillatorRun r;
   for (int k = 1; k <= 50; ++k) {
     const double t = 1e-3 * k;
     ode.advance(t, y);
@@ -55,7 +55,7 @@ TEST(OdeIntegrator, EqualComponentTolerancesReproduceTheScalarOne) {
   s.rtol = 1e-6, s.atol = 1e-12, s.max_order = 5;
   OdeOptions v = s;
   v.atol_vector = {1e-12, 1e-12};
-  const Run a = run(s), b = run(v);
+  const OscillatorRun a = run(s), b = run(v);
   EXPECT_EQ(a.stats.steps, b.stats.steps);
   for (std::size_t i = 0; i < a.x.size(); ++i) EXPECT_EQ(a.x[i], b.x[i]);
 }
@@ -71,7 +71,7 @@ TEST(OdeIntegrator, ComponentTolerancesScaleTheRateByOmega) {
   uniform.rtol = 1e-4, uniform.atol = 1e-10, uniform.max_order = 5;
   OdeOptions scaled = uniform;
   scaled.atol_vector = {1e-10, 1e-10 * kOmega};
-  const Run a = run(uniform), b = run(scaled);
+  const OscillatorRun a = run(uniform), b = run(scaled);
   std::printf("  uniform: %ld steps, error %.2e; scaled: %ld steps, error %.2e\n", a.stats.steps,
               a.max_error, b.stats.steps, b.max_error);
   EXPECT_LT(b.stats.steps, a.stats.steps);
@@ -90,7 +90,7 @@ TEST(OdeIntegrator, StabilityLimitDetectionKeepsTheAccuracy) {
   OdeOptions o;
   o.rtol = 1e-8, o.atol = 1e-16, o.max_order = 5;
   o.stab_limit_detection = true;
-  const Run r = run(o);
+  const OscillatorRun r = run(o);
   // rtol 1e-8 over 50 periods: within 1e-3 of the 1e-6 amplitude (local control lets the global
   // error grow with the periods; a wrong solution would be off by the amplitude's order).
   EXPECT_LT(r.max_error, 1e-3 * 1e-6);
@@ -104,7 +104,7 @@ TEST(OdeIntegrator, ArkodeDirkMatchesTheExactSolution) {
   o.method = Method::ArkodeDirk;
   o.rtol = 1e-8, o.atol = 1e-16;
   o.dirk_table = "ARKODE_SDIRK_5_3_4";
-  const Run r = run(o);
+  const OscillatorRun r = run(o);
   std::printf("  SDIRK 5-3-4: %ld steps, %ld rhs, error %.2e\n", r.stats.steps, r.stats.rhs_evals,
               r.max_error);
   EXPECT_GT(r.stats.steps, 0);

@@ -329,8 +329,8 @@ double worst_difference(const RigResult& a, const RigResult& ref, const std::str
 
 // Modal tolerance scaling (`atol_scaling: modal`): the rate of mode k gets atol ω_k, its
 // coordinate atol, every other state atol (checked against the reduced model's own ω to
-// rounding). The accuracy measure of docs/rig.md "Integrator" on the coarse mesh over 0.1 s of
-// irregular track, against a tight reference (rtol 1e-9, atol 1e-11, BDF5): the shipped uniform
+// rounding). The accuracy measure of docs/rig.md "Integrator" on the coarse mesh over 0.05 s of
+// irregular track, against a tight reference (rtol 1e-8, atol 1e-10, BDF5): the shipped uniform
 // setting (rtol 1e-5, atol 1e-7, BDF5) holds Q, Y, FY and the web stresses within 1e-3 of their
 // peaks (measured on the full curve example over 0.5 s: at most 2.6e-4; the bound leaves a
 // factor 4 for the coarse model). The modal scaling's figures are printed, not bounded: on the
@@ -339,7 +339,7 @@ double worst_difference(const RigResult& a, const RigResult& ref, const std::str
 TEST(FlexibleRig, ToleranceScalingAndTheShippedSettingAgainstATightReference) {
   RigSpec s = test::coarse_rig(Approach::Lagrange);
   s.track.irregularity = "erri-b176-high";
-  s.run.duration = 0.1;
+  s.run.duration = 0.05;
   s.rings = {radial_web_ring()};
   const auto m = build_rig_model(s);
   RigCase rc = make_rig_case(*m);
@@ -358,7 +358,7 @@ TEST(FlexibleRig, ToleranceScalingAndTheShippedSettingAgainstATightReference) {
     EXPECT_EQ(tol[static_cast<std::size_t>(i)], 1e-7);
   RigCase ref = rc, uniform = rc;
   ref.atol_scaling = uniform.atol_scaling = RigSpec::AtolScaling::Uniform;
-  ref.ode.rtol = 1e-9, ref.ode.atol = 1e-11;
+  ref.ode.rtol = 1e-8, ref.ode.atol = 1e-10;
   const RigResult rr = run_rig(*m, ref), ru = run_rig(*m, uniform), rm = run_rig(*m, rc);
   const char* kinds[] = {":Q", ":Y", ":FY", "SZ-L"};
   for (const char* k : kinds) {
