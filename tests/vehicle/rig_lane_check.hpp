@@ -10,11 +10,18 @@
 
 namespace flexrail::vehicle::test {
 
-// Lane l starts from the start state, changed by perturb(l, y) so that every lane differs.
+// On a curve of radius 600 m with 80 mm cant and ERRI B176 high irregularities (every term of
+// the rig active), at time t; lane l starts from the rig's start state, changed by perturb(l, y)
+// so that every lane differs.
 template <int W>
 void expect_lanes_equal_single_calls(
-    const RigModel& m, const RigCase& rc, const RigStart& st, double t,
-    const std::function<void(int, std::vector<double>&)>& perturb) {
+    const RigModel& m, double t, const std::function<void(int, std::vector<double>&)>& perturb) {
+  RigCaseOverrides o;
+  o.radius = 600;
+  o.cant = 0.08;
+  o.irregularity = "erri-b176-high";
+  const RigCase rc = make_rig_case(m, o);
+  const RigStart st = rig_start(m, rc);
   const int n = m.state_size();
   std::vector<double> yw(static_cast<std::size_t>(n * W)), dw(yw.size());
   std::vector<std::vector<double>> y1(W);

@@ -48,19 +48,12 @@ TEST(WheelsetRig, RigidWheelForcesCarryTheLoad) {
 // single-lane calls bit for bit (curve, cant, irregularities: every term of the rig is active).
 TEST(WheelsetRig, LanesEqualSingleCallsBitForBit) {
   const RigModel& m = rigid_model();
-  RigCaseOverrides o;
-  o.radius = 600;
-  o.cant = 0.08;
-  o.irregularity = "erri-b176-high";
-  const RigCase rc = make_rig_case(m, o);
-  const RigStart st = rig_start(m, rc);
-  test::expect_lanes_equal_single_calls<kDefaultLanes>(m, rc, st, 0.37,
-                                                       [](int l, std::vector<double>& y) {
-                                                         y[1] += 1e-4 * l;  // lateral shift
-                                                         y[3] += 2e-4 * l;  // yaw
-                                                         y[2] -= 3e-6 * l;  // height
-                                                         y[7] += 0.01 * l;  // lateral velocity
-                                                       });
+  test::expect_lanes_equal_single_calls<kDefaultLanes>(m, 0.37, [](int l, std::vector<double>& y) {
+    y[1] += 1e-4 * l;  // lateral shift
+    y[3] += 2e-4 * l;  // yaw
+    y[2] -= 3e-6 * l;  // height
+    y[7] += 0.01 * l;  // lateral velocity
+  });
 }
 
 std::string write(const std::string& name, const std::string& text) {

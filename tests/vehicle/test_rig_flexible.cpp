@@ -59,17 +59,11 @@ TEST(FlexibleRig, LanesEqualSingleCallsBitForBit) {
   for (const RigModel* model : {&flexible_model(), euler.get()}) {
     const RigModel& m = *model;
     SCOPED_TRACE(m.approach == Approach::Lagrange ? "lagrange" : "euler");
-    RigCaseOverrides o;
-    o.radius = 600;
-    o.cant = 0.08;
-    o.irregularity = "erri-b176-high";
-    const RigCase rc = make_rig_case(m, o);
-    const RigStart st = rig_start(m, rc);
     const auto nm = static_cast<std::size_t>(m.nm());
     ASSERT_GE(nm, 3u);
     const std::size_t v = 6 + nm;  // first velocity
     test::expect_lanes_equal_single_calls<kDefaultLanes>(
-        m, rc, st, 0.37, [nm, v](int l, std::vector<double>& y) {
+        m, 0.37, [nm, v](int l, std::vector<double>& y) {
           y[1] += 1e-4 * l;                // lateral shift
           y[3] += 2e-4 * l;                // yaw
           y[6] += 1e-6 * l;                // first mode

@@ -134,22 +134,15 @@ TEST(RigInertialRail, StiffRailReproducesMasslessRail) {
 // equal W single-lane calls bit for bit (curve, cant, irregularities, shipped inertial rail).
 TEST(RigInertialRail, LanesEqualSingleCallsBitForBit) {
   const RigModel& m = shipped_rail_model();
-  RigCaseOverrides o;
-  o.radius = 600;
-  o.cant = 0.08;
-  o.irregularity = "erri-b176-high";
-  const RigCase rc = make_rig_case(m, o);
-  const RigStart st = rig_start(m, rc);
   const auto b = static_cast<std::size_t>(m.rail_offset());
-  test::expect_lanes_equal_single_calls<kDefaultLanes>(
-      m, rc, st, 0.37, [b](int l, std::vector<double>& y) {
-        y[1] += 1e-4 * l;
-        y[3] += 2e-4 * l;
-        y[b + 1] -= 2e-6 * l;  // left rail height
-        y[b + 8] += 3e-4 * l;  // right rail roll
-        y[b + 9] += 0.01 * l;  // right rail v_y
-        y[b + 5] -= 0.02 * l;  // left rail roll rate
-      });
+  test::expect_lanes_equal_single_calls<kDefaultLanes>(m, 0.37, [b](int l, std::vector<double>& y) {
+    y[1] += 1e-4 * l;
+    y[3] += 2e-4 * l;
+    y[b + 1] -= 2e-6 * l;  // left rail height
+    y[b + 8] += 3e-4 * l;  // right rail roll
+    y[b + 9] += 0.01 * l;  // right rail v_y
+    y[b + 5] -= 0.02 * l;  // left rail roll rate
+  });
 }
 
 // (c) Action and reaction in roll: the rail takes minus the wheel's contact force, and its moment
