@@ -2,7 +2,14 @@
 # with that model registered (process tests: SIGKILL/resume, shards, mpirun).
 add_library(campaign_test_models STATIC oscillator_model.cpp)
 target_link_libraries(campaign_test_models PUBLIC campaigns yaml-cpp)
-add_executable(campaign_test_driver campaign_driver.cpp ${PROJECT_SOURCE_DIR}/app/cmd_campaign.cpp)
+# Only the process tests (validation) run the driver: a tree without the validation suites (the
+# sanitizer tree of ci/test) defines it but does not build it by default.
+if(FLEXRAIL_BUILD_VALIDATION)
+  add_executable(campaign_test_driver campaign_driver.cpp ${PROJECT_SOURCE_DIR}/app/cmd_campaign.cpp)
+else()
+  add_executable(campaign_test_driver EXCLUDE_FROM_ALL campaign_driver.cpp
+                 ${PROJECT_SOURCE_DIR}/app/cmd_campaign.cpp)
+endif()
 target_link_libraries(campaign_test_driver PRIVATE campaign_test_models CLI11::CLI11 fmt::fmt)
 
 flexrail_add_test_suite(campaigns LABEL unit DEPS campaign_test_models
