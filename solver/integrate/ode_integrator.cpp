@@ -60,6 +60,27 @@ struct OdeIntegrator::Impl {
   std::vector<double> lane_y, lane_f;
   long steps_before = 0, jacobian_step = 0;  // steps of earlier restarts; step of the Jacobian
 
+  // Frees what was made, whatever was: a constructor that throws half-way (a bad tolerance
+  // vector) leaves nothing behind, since the Impl is destroyed with the unfinished integrator.
+  ~Impl() {
+    if (mem) {
+      if (opt.method == Method::CvodeBdf)
+        CVodeFree(&mem);
+      else if (opt.method == Method::ArkodeDirk)
+        ARKStepFree(&mem);
+      else
+        ERKStepFree(&mem);
+    }
+    if (abstol) N_VDestroy(abstol);
+    if (ls) SUNLinSolFree(ls);
+    if (a) SUNMatDestroy(a);
+    if (y) N_VDestroy(y);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+  Impl() = default;
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
   // CVODE's linear-system function (CVodeSetLinSysFn): the Jacobian, new unless jok, is kept
   // here in `jacobian` and handed with γ to the dense LU solver, which forms the entries of
   // I − γJ it needs itself (set_newton_jacobian); CVODE's matrix is left untouched, saving its
@@ -178,37 +199,25 @@ OdeIntegrator::OdeIntegrator(int size, Rhs rhs, const OdeOptions& options)
     fail("integration tolerances must be positive (rtol {}, atol {})", options.rtol, options.atol);
   if (options.max_order < 1 || options.max_order > 5)
     fail("BDF order limit {} outside 1..5", options.max_order);
+  if (!options.atol_vector.empty()) {
+    if (options.atol_vector.size() != static_cast<std::size_t>(size))
+      fail("{} absolute tolerances for an ODE system of size {}", options.atol_vector.size(), size);
+    for (double v : options.atol_vector)
+      if (!(v > 0)) fail("absolute tolerance {} must be positive", v);
+  }
   impl_->rhs = std::move(rhs);
   impl_->opt = options;
   impl_->check(SUNContext_Create(nullptr, &impl_->ctx), "context creation");
   impl_->y = N_VNew_Serial(size, impl_->ctx);
   N_VConst(0.0, impl_->y);
   if (!options.atol_vector.empty()) {
-    if (options.atol_vector.size() != static_cast<std::size_t>(size))
-      fail("{} absolute tolerances for an ODE system of size {}", options.atol_vector.size(), size);
-    for (double v : options.atol_vector)
-      if (!(v > 0)) fail("absolute tolerance {} must be positive", v);
     impl_->abstol = N_VNew_Serial(size, impl_->ctx);
     std::memcpy(N_VGetArrayPointer(impl_->abstol), options.atol_vector.data(),
                 sizeof(double) * options.atol_vector.size());
   }
 }
 
-OdeIntegrator::~OdeIntegrator() {
-  if (impl_->mem) {
-    if (impl_->opt.method == Method::CvodeBdf)
-      CVodeFree(&impl_->mem);
-    else if (impl_->opt.method == Method::ArkodeDirk)
-      ARKStepFree(&impl_->mem);
-    else
-      ERKStepFree(&impl_->mem);
-  }
-  if (impl_->abstol) N_VDestroy(impl_->abstol);
-  if (impl_->ls) SUNLinSolFree(impl_->ls);
-  if (impl_->a) SUNMatDestroy(impl_->a);
-  if (impl_->y) N_VDestroy(impl_->y);
-  if (impl_->ctx) SUNContext_Free(&impl_->ctx);
-}
+OdeIntegrator::~OdeIntegrator() = default;
 
 void OdeIntegrator::reset(double t0, const double* y0, bool keep_jacobian) {
   auto& m = *impl_;
